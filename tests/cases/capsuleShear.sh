@@ -8,11 +8,8 @@
 #     capsule deforms nearly with the fluid: D12 below the affine value
 #     (G t/2)/sqrt(1 + (G t)^2/4) = 0.0499 and above 0.8 of it (R&P: 0.83),
 #     inclination theta/pi in (0.2, 0.25] (pi/4 at t = 0+);
-#  2. the steady D12 (mean over the last G t = 1) is PRINTED beside R&P's
-#     0.384, not asserted: the benchmark's 10 % is not met today (about
-#     -40 % at every resolution, an open problem of the coupling, see the
-#     tutorial's README); a bound fitted to the measured error would be a
-#     widened tolerance, so there is none;
+#  2. the steady D12 (mean over G t = 2-3) within 10 % of R&P's 0.384 (the
+#     issue's criterion; Ca is R&P's, on Es = 3 Gs: see the README);
 #  3. the run reaches G t = 3, and the volume (kv = 0: conserved by the flow only) within 2 % of V0.
 . "$(dirname "$0")/caseTestFunctions"
 
@@ -40,5 +37,6 @@ awk -v g="$1" 'BEGIN { exit !(g > 2.99) }' || fail "the run stopped at G t = $1"
 steady=$(awk '!/^#/ && $1 >= 2.0 - 1e-9 { s += $2; n++ } END { print s/n }' "$t")
 rp=0.384378
 err=$(awk -v d="$steady" -v r="$rp" 'BEGIN { e = d/r - 1; print (e < 0 ? -e : e) }')
-echo "steady D12 = $steady, R&P 1998 = $rp, |error| = $err (not asserted: open problem)"
+echo "steady D12 = $steady, R&P 1998 = $rp, |error| = $err"
+assertLess "$err" 0.10 "|steady D12/R&P - 1| at Ca = 0.1, coarse"
 assertLess "$(awk -v v="$7" 'BEGIN { e = v - 1; print (e < 0 ? -e : e) }')" 0.02 "|V/V0 - 1| at G t = 3"

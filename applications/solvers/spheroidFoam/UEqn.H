@@ -1,4 +1,5 @@
-// Solve the momentum equation, with the immersed body force fB; with an
+// Solve the momentum equation, with the immersed body force fB (a cell
+// source, or with bodyForceFaceFlux a face flux: createBodyForce.H); with an
 // interior viscosity the laminar stress of the mixture viscosity nuMix
 // (the form of the laminar Stokes model's divDevReff, nu variable)
 
@@ -20,10 +21,14 @@ tmp<fvVectorMatrix> tUEqn
   + MRF.DDt(U)
   + tDivDevReff
  ==
-    fB
-  + fvOptions(U)
+    fvOptions(U)
 );
 fvVectorMatrix& UEqn = tUEqn.ref();
+
+if (!bodyForceFaceFlux)
+{
+    UEqn -= fB;     // i.e. UEqn == fB (fvMatrix: source += V fB)
+}
 
 UEqn.relax();
 
@@ -31,7 +36,23 @@ fvOptions.constrain(UEqn);
 
 if (pimple.momentumPredictor())
 {
-    solve(UEqn == -fvc::grad(p));
+    if (bodyForceFaceFlux)
+    {
+        solve
+        (
+            UEqn
+         ==
+            fvc::reconstruct
+            (
+                (fvc::interpolate(fB) & mesh.Sf())
+              - fvc::snGrad(p)*mesh.magSf()
+            )
+        );
+    }
+    else
+    {
+        solve(UEqn == -fvc::grad(p));
+    }
 
     fvOptions.correct(U);
 }

@@ -40,3 +40,26 @@ volVectorField fB
     mesh,
     uniformBodyForce
 );
+
+// How fB enters the pressure-velocity coupling: system/fvSolution, PIMPLE
+// entry `bodyForce` (default cellSource)
+//   cellSource  a source of UEqn (pimpleFoam + fvOptions' way)
+//   faceFlux    a face flux beside the pressure's, reconstructed to the cells
+//               (buoyantPimpleFoam's force-balanced form): a spread membrane
+//               force that a pressure jump balances leaves no spurious
+//               velocity through the membrane. tutorials/capsuleShear: D12
+//               7 % above R&P at Ca 0.05 instead of 13 %. Known problem: it
+//               diverges in the first step on the O-grid tube of
+//               tutorials/capsuleDrag (fvc::reconstruct, not understood).
+const word bodyForceForm
+(
+    pimple.dict().lookupOrDefault<word>("bodyForce", "cellSource")
+);
+if (bodyForceForm != "cellSource" && bodyForceForm != "faceFlux")
+{
+    FatalIOErrorInFunction(pimple.dict())
+        << "PIMPLE entry 'bodyForce " << bodyForceForm << "': expected"
+        << " cellSource (default) or faceFlux" << exit(FatalIOError);
+}
+const bool bodyForceFaceFlux(bodyForceForm == "faceFlux");
+Info<< "Body force fB as a " << bodyForceForm << nl << endl;

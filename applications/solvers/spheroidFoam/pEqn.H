@@ -24,6 +24,22 @@ if (pimple.consistent())
     HbyA -= (rAU - rAtU())*fvc::grad(p);
 }
 
+// faceFlux: the body force's flux, with the pressure's coefficient; none on
+// the walls and other non-coupled patches (their fluxes are U's)
+tmp<surfaceScalarField> tphiB;
+if (bodyForceFaceFlux)
+{
+    tphiB = fvc::interpolate(rAtU())*(fvc::interpolate(fB) & mesh.Sf());
+    forAll(tphiB().boundaryField(), patchi)
+    {
+        if (!tphiB().boundaryField()[patchi].coupled())
+        {
+            tphiB.ref().boundaryFieldRef()[patchi] = Zero;
+        }
+    }
+    phiHbyA += tphiB();
+}
+
 if (pimple.nCorrPISO() <= 1)
 {
     tUEqn.clear();
@@ -55,6 +71,17 @@ while (pimple.correctNonOrthogonal())
 // Explicitly relax pressure for momentum corrector
 p.relax();
 
-U = HbyA - rAtU*fvc::grad(p);
+if (bodyForceFaceFlux)
+{
+    U = HbyA
+      + rAtU()*fvc::reconstruct
+        (
+            (tphiB() - phiHbyA + phi)/fvc::interpolate(rAtU())
+        );
+}
+else
+{
+    U = HbyA - rAtU*fvc::grad(p);
+}
 U.correctBoundaryConditions();
 fvOptions.correct(U);
