@@ -116,7 +116,17 @@ MembraneForceSet::MembraneForceSet(std::vector<Triangle> tri, const MeshTopology
       bending_(bending),
       area_(std::move(area)),
       volume_(volume),
-      geo_(static_cast<int>(tri_.size())) {
+      geo_(static_cast<int>(tri_.size())),
+      edges_(topo.edges) {
+  if (const auto* springs = std::get_if<WlcPowSprings>(&inPlane_)) {
+    const bool anglesMatch = bending_.cos0.empty() || bending_.cos0.size() == hinges_.size();
+    if (!anglesMatch || !makeMembraneEdges(*springs, hinges_, fusedEdges_)) fusedEdges_.clear();
+    for (std::size_t k = 0; k < fusedEdges_.size(); ++k)
+      if (fusedEdges_[k].i != edges_[k].i || fusedEdges_[k].j != edges_[k].j) {
+        fusedEdges_.clear();  // springs not on the topology's edges: unfused
+        break;
+      }
+  }
   if ((area_.ka != 0.0 || area_.kd != 0.0) && area_.A0.size() != tri_.size())
     fail("membrane forces: the area constraint has " + std::to_string(area_.A0.size()) +
          " reference areas for " + std::to_string(tri_.size()) + " triangles");
@@ -189,6 +199,11 @@ EnergyBreakdown MembraneForceSet::compute(const Points& x, Points& f) {
       inPlane_);
   measure(x, e.totalArea, e.enclosedVolume);
   e.bending = bendingForces(bending_, hinges_, x, geo_, f);
+  addAreaVolume(x, e, f);
+  return e;
+}
+
+void MembraneForceSet::addAreaVolume(const Points& x, EnergyBreakdown& e, Points& f) {
   const bool hasArea = area_.ka != 0.0 || area_.kd != 0.0;
   if (hasArea && volume_.kv != 0.0) {
     const AreaEnergy a =
@@ -203,7 +218,60 @@ EnergyBreakdown MembraneForceSet::compute(const Points& x, Points& f) {
     e.areaLocal = a.local;
     e.volume = volumeConstraintForces(volume_, tri_, geo_, e.enclosedVolume, f);
   }
+}
+
+EnergyBreakdown MembraneForceSet::computeWithViscosity(const Points& x, const Points& v,
+                                                       const MembraneViscosityParams& visc,
+                                                       double dt, std::uint64_t seed,
+                                                       std::uint64_t step, Points& f) {
+  if (x.cols() < nv_ || v.cols() != x.cols() || f.cols() != x.cols())
+    fail("membrane forces: positions have " + std::to_string(x.cols()) + ", velocities " +
+         std::to_string(v.cols()) + " and forces " + std::to_string(f.cols()) +
+         " columns, expected the same number, at least the shell's " + std::to_string(nv_));
+  visc.validate();
+  if (!(dt > 0.0)) fail("membrane viscosity: dt = " + std::to_string(dt) + " must be > 0");
+  EnergyBreakdown e;
+  if (!fusesEdgeTerms(visc)) {
+    if (x.cols() == nv_) {
+      e = compute(x, f);
+    } else {  // compute() wants exactly Nv columns
+      xScratch_ = x.leftCols(nv_);
+      fScratch_.setZero(3, nv_);
+      e = compute(xScratch_, fScratch_);
+      f.leftCols(nv_) += fScratch_;
+    }
+    addMembraneViscosity(visc, edges_, x, v, dt, seed, step, f);
+    return e;
+  }
+  measure(x, e.totalArea, e.enclosedVolume);  // reads the triangles' vertices only
+  const MembraneEdgeEnergies ee =
+      membraneEdgeForces(fusedEdges_, std::get<WlcPowSprings>(inPlane_), bending_, geo_, visc,
+                         dt, seed, step, x, v, f);
+  e.inPlane = ee.spring;
+  e.bending = ee.bending;
+  addAreaVolume(x, e, f);
   return e;
+}
+
+bool makeMembraneEdges(const WlcPowSprings& springs, const std::vector<BendingHinge>& hinges,
+                       std::vector<MembraneEdge>& out) {
+  out.clear();
+  if (springs.springs.size() != hinges.size()) return false;
+  out.reserve(hinges.size());
+  for (std::size_t k = 0; k < hinges.size(); ++k) {
+    const WlcPowSpring& s = springs.springs[k];
+    const BendingHinge& h = hinges[k];
+    if (s.i == h.v1 && s.j == h.v2) {
+      out.push_back({s.i, s.j, h.v0, h.v3, h.t1, h.t2, s.lmax, s.invLmax, s.kp});
+    } else if (s.i == h.v2 && s.j == h.v1) {
+      // the same hinge relabelled (v3, v2, v1, v0): triangles swap roles
+      out.push_back({s.i, s.j, h.v3, h.v0, h.t2, h.t1, s.lmax, s.invLmax, s.kp});
+    } else {
+      out.clear();
+      return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace dpd

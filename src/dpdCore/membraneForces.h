@@ -25,7 +25,9 @@
 
 #include "areaConstraint.h"
 #include "bendingForce.h"
+#include "membraneEdgeForces.h"
 #include "membraneGeometry.h"
+#include "membraneViscosity.h"
 #include "neoHookeanTriangle.h"
 #include "skalakTriangle.h"
 #include "volumeConstraint.h"
@@ -68,6 +70,23 @@ class MembraneForceSet {
   // x or f has not Nv columns, InstabilityError from the springs (l >= lmax).
   EnergyBreakdown compute(const Points& x, Points& f);
 
+  // compute(x, f) followed by addMembraneViscosity(visc, edges, x, v, dt,
+  // seed, step, f) on the edges of the topology (membraneViscosity.h): the
+  // conservative forces plus the membrane viscosity and its random force.
+  // x, v, f may have more than Nv columns (the first Nv are the shell; the
+  // rest is not touched), so a caller with more particles needs no copies.
+  // For the WLC-POW law with uniform noise the spring, bending and
+  // viscosity terms of each edge are evaluated in one pass
+  // (membraneEdgeForces.h): the same forces to round-off. Throws as
+  // compute() and addMembraneViscosity do.
+  EnergyBreakdown computeWithViscosity(const Points& x, const Points& v,
+                                       const MembraneViscosityParams& visc, double dt,
+                                       std::uint64_t seed, std::uint64_t step, Points& f);
+  // True if computeWithViscosity takes the fused edge pass.
+  bool fusesEdgeTerms(const MembraneViscosityParams& visc) const {
+    return !fusedEdges_.empty() && !visc.gaussianNoise;
+  }
+
   // Total area and enclosed volume at x, without forces.
   void measure(const Points& x, double& totalArea, double& volume);
 
@@ -89,6 +108,12 @@ class MembraneForceSet {
   AreaConstraint area_;
   VolumeConstraint volume_;
   TriangleGeometry geo_;  // scratch, sized once
+  std::vector<Edge> edges_;                // the topology's edges (viscosity)
+  std::vector<MembraneEdge> fusedEdges_;   // WLC-POW only, else empty
+  Points xScratch_, fScratch_;             // shell copies, unfused path only
+
+  // The area and volume forces and energies into e (geometry pass done).
+  void addAreaVolume(const Points& x, EnergyBreakdown& e, Points& f);
 };
 
 }  // namespace dpd

@@ -26,11 +26,17 @@
 //     2 sqrt(2 sqrt(3) eta_m / 13)); we use Fedosov's general form above.
 //
 //     Random numbers: counterRng.h, stream rngStream::membraneViscosity,
-//     keyed by (seed, step, i, j); the nine entries of dW are numbers
-//     k = 0..8 of the pair. By default they are uniform with unit variance
-//     (as Groot & Warren 1997 allow for DPD: only the first two moments
-//     enter the fluctuation-dissipation balance, and it is ~8x cheaper);
-//     gaussianNoise = true draws Gaussians.
+//     keyed by (seed, step, i, j). Only the symmetric part S = (dW + dW^T)/2
+//     enters, so by default S is drawn directly: its three diagonal entries
+//     (unit variance) and three off-diagonal ones (variance 1/2, as
+//     (dW_ab + dW_ba)/2), independent and uniform, from the six 32-bit
+//     halves of three hashes of the pair (MembraneNoise below). These are
+//     the same first two moments as nine independent unit-variance dW
+//     entries, which is all the fluctuation-dissipation balance needs (as
+//     Groot & Warren 1997 allow uniform noise for DPD); hashing is the cost
+//     of this loop. (Before 2026-12-14 the nine entries of dW were drawn,
+//     from five hashes: another random stream, the same statistics.)
+//     gaussianNoise = true draws the nine entries of dW as Gaussians.
 //
 //     No potential energy: addMembraneViscosity returns 0 so that it can be
 //     summed with the conservative terms.
@@ -48,6 +54,7 @@
 #define DPDCORE_MEMBRANEVISCOSITY_H
 
 #include "counterRng.h"
+#include "membraneGeometry.h"
 #include "triMesh.h"
 #include "types.h"
 
@@ -95,6 +102,47 @@ struct MembraneViscosityParams {
   }
 };
 
+// The default (uniform) random force of eq. 5 on an edge: F^R_ij for the
+// unit vector e = e_ij, drawn from three hashes of (seed, step, i, j)
+// (symmetric in i, j; see the header). Shared by addMembraneViscosity and
+// the fused edge kernel (membraneEdgeForces.h), so both draw the same numbers.
+class MembraneNoise {
+ public:
+  // p validated, dt > 0.
+  MembraneNoise(const MembraneViscosityParams& p, double dt, std::uint64_t seed,
+                std::uint64_t step)
+      : rng_(seed, step, rngStream::membraneViscosity) {
+    const double amp = std::sqrt(2.0 * p.kBT / dt);
+    aS_ = amp * std::sqrt(2.0 * p.gammaT);
+    aT_ = amp * std::sqrt(std::max(0.0, 3.0 * p.gammaC - p.gammaT)) / 3.0;
+  }
+
+  kmath::V3 force(int i, int j, kmath::V3 e) const {
+    const std::uint64_t b0 = rng_.bits(i, j);
+    const std::uint64_t b1 = splitMix64(b0 + 2 * CounterRng::golden);
+    const std::uint64_t b2 = splitMix64(b0 + 3 * CounterRng::golden);
+    auto u = [](std::uint64_t b, int half) {
+      return CounterRng::toUniformUnit32(static_cast<std::uint32_t>(b >> (32 * half)));
+    };
+    constexpr double sqrtHalf = 0.70710678118654752;
+    // S = sym(dW): diagonal s00, s11, s22; off-diagonal s01, s02, s12.
+    const double s00 = u(b0, 0), s11 = u(b0, 1), s22 = u(b1, 0);
+    const double s01 = sqrtHalf * u(b1, 1), s02 = sqrtHalf * u(b2, 0),
+                 s12 = sqrtHalf * u(b2, 1);
+    const double tr = s00 + s11 + s22;
+    const double t3 = tr / 3.0;
+    // aS (S - tr/3 I) e + aT tr e
+    const double c = aT_ * tr;
+    return {aS_ * ((s00 - t3) * e.x + s01 * e.y + s02 * e.z) + c * e.x,
+            aS_ * (s01 * e.x + (s11 - t3) * e.y + s12 * e.z) + c * e.y,
+            aS_ * (s02 * e.x + s12 * e.y + (s22 - t3) * e.z) + c * e.z};
+  }
+
+ private:
+  CounterRng rng_;
+  double aS_ = 0.0, aT_ = 0.0;
+};
+
 // Adds F^D + F^R of every edge to f (force on edge.i, its negative on
 // edge.j). x, v: positions and (predicted) velocities; dt > 0 the time
 // step; (seed, step) key the random numbers. Returns 0 (no potential).
@@ -108,34 +156,41 @@ inline double addMembraneViscosity(const MembraneViscosityParams& p,
     msg << "membrane viscosity: dt = " << dt << " must be > 0";
     throw InputError(msg.str());
   }
+  const double gT = p.gammaT, gC = p.gammaC;
+  if (!p.gaussianNoise) {
+    using namespace kmath;
+    const MembraneNoise noise(p, dt, seed, step);
+    const double* xp = x.data();
+    const double* vp = v.data();
+    double* fp = f.data();
+    for (const Edge& ed : edges) {
+      const int i = ed.i, j = ed.j;
+      const V3 xij = load(xp, i) - load(xp, j);
+      const V3 vij = load(vp, i) - load(vp, j);
+      const double l = std::sqrt(dot(xij, xij));
+      const V3 e = l > 0.0 ? (1.0 / l) * xij : V3{0.0, 0.0, 0.0};
+      const V3 fij = noise.force(i, j, e) - gT * vij - (gC * dot(vij, e)) * e;
+      add(fp, i, fij);
+      sub(fp, j, fij);
+    }
+    return 0.0;
+  }
+  // Gaussian noise: the nine entries of dW, numbers k = 0..4 of the pair.
   const CounterRng rng(seed, step, rngStream::membraneViscosity);
   const double amp = std::sqrt(2.0 * p.kBT / dt);
   const double aS = amp * std::sqrt(2.0 * p.gammaT);
   const double aT = amp * std::sqrt(std::max(0.0, 3.0 * p.gammaC - p.gammaT)) / 3.0;
-  const double gT = p.gammaT, gC = p.gammaC;
   for (const Edge& ed : edges) {
     const int i = ed.i, j = ed.j;
     const Vec3 xij = x.col(i) - x.col(j);
     const Vec3 vij = v.col(i) - v.col(j);
     const double l = xij.norm();
     const Vec3 e = l > 0.0 ? Vec3(xij / l) : Vec3::Zero();
-
     double w[9];
-    if (p.gaussianNoise) {
-      for (unsigned k = 0; k < 4; ++k) CounterRng::toGaussianPair(rng.bits(i, j, k), w[2 * k], w[2 * k + 1]);
-      double unused;
-      CounterRng::toGaussianPair(rng.bits(i, j, 4), w[8], unused);
-    } else {
-      // Nine unit-variance uniforms from the 32-bit halves of five hashes:
-      // a 32-bit resolution is ample for a noise term, and hashing is the
-      // cost of this loop.
-      const std::uint64_t b0 = rng.bits(i, j);
-      for (unsigned k = 0; k < 5; ++k) {
-        const std::uint64_t b = k == 0 ? b0 : splitMix64(b0 + CounterRng::golden * (k + 1));
-        w[2 * k] = CounterRng::toUniformUnit32(static_cast<std::uint32_t>(b));
-        if (2 * k + 1 < 9) w[2 * k + 1] = CounterRng::toUniformUnit32(static_cast<std::uint32_t>(b >> 32));
-      }
-    }
+    for (unsigned k = 0; k < 4; ++k)
+      CounterRng::toGaussianPair(rng.bits(i, j, k), w[2 * k], w[2 * k + 1]);
+    double unused;
+    CounterRng::toGaussianPair(rng.bits(i, j, 4), w[8], unused);
     // dW row-major: w[3 r + c]. S = (W + W^T)/2, A = S - tr/3 I.
     const double tr = w[0] + w[4] + w[8];
     const double t3 = tr / 3.0;
