@@ -60,6 +60,13 @@ SpheroidModel::SpheroidModel(const ModelParameters& params, const TriMesh& shell
                                                params.kBT, params.coreCutoff);
   penaltyStrength_ = params.penaltyStrength;
   penaltyRange_ = options.penaltyRange >= 0.0 ? options.penaltyRange : 0.25 * params.coreCutoff;
+  neighbourSkin_ = options.neighbourSkin >= 0.0 ? options.neighbourSkin : 0.1 * params.coreCutoff;
+  if (!std::isfinite(options.neighbourSkin)) {
+    std::ostringstream msg;
+    msg << "spheroid: neighbourSkin = " << options.neighbourSkin
+        << " must be finite (>= 0, or < 0 for the default rc / 10)";
+    throw InputError(msg.str());
+  }
 
   const int n = nv_ + nc_;
   s_.resize(n);
@@ -162,22 +169,83 @@ void SpheroidModel::relaxCore() {
 }
 
 void SpheroidModel::computeForces(const Points& x, const Points& v, Points& f) {
-  if (nc_ == 0) {
-    energies_.membrane = membrane_->compute(x, f);  // the shell alone: no copies
-  } else {
-    xShell_ = x.leftCols(nv_);
-    fShell_.setZero();
-    energies_.membrane = membrane_->compute(xShell_, fShell_);
-    f.leftCols(nv_) += fShell_;
-  }
+  // Membrane: conservative terms, viscosity and its random force on the
+  // first nv_ columns (membraneForces.h; no copies of the shell).
+  energies_.membrane =
+      membrane_->computeWithViscosity(x, v, viscosity_, vv_.dt(), options_.seed, step_, f);
   // Vertex normals serve only the core (penalty of eq. 6, bounce-back).
   if (nc_ > 0) vertexNormals(membrane_->triangles(), membrane_->geometry().normal, normal_);
 
-  addMembraneViscosity(viscosity_, topo_.edges, x, v, vv_.dt(), options_.seed, step_, f);
   pairForces(x, v, f);
   load_.apply(x, nv_, f);
   if (external_) external_(x, v, time(), f);
 }
+
+namespace {
+
+// The pair forces of one row of the pair list: particle i with the m
+// partners j > i within rc (hit buffers: j, x_ij, r^2). VertexRow: i is a
+// shell vertex and every j a core particle (the list has no vertex-vertex
+// pairs): DPD forces plus the penalty of eq. 6, and the nearest vertex of
+// each core particle (bounce-back). Otherwise core-core: DPD forces only.
+// LinearWeight: w^R = 1 - r/rc (else (1 - r/rc)^wPower).
+struct PairRowConstants {
+  double invRc, a, gamma, sigma, halfARc, wPower, invSqrtDt, kPen, delta;
+  int nv;
+};
+
+template <bool VertexRow, bool LinearWeight>
+double pairRow(const PairRowConstants& c, const CounterRng& rng, int i, int m,
+               const int* __restrict hj, const double* __restrict hx,
+               const double* __restrict hy, const double* __restrict hz,
+               const double* __restrict hr, const double* __restrict vp,
+               const double* __restrict nn, double* __restrict fp,
+               double* __restrict nearestR2, int* __restrict nearestVertex) {
+  const double invRc = c.invRc, a = c.a, gamma = c.gamma, sigma = c.sigma;
+  const double invSqrtDt = c.invSqrtDt;
+  const double vix = vp[3 * i], viy = vp[3 * i + 1], viz = vp[3 * i + 2];
+  double fix = 0.0, fiy = 0.0, fiz = 0.0, energy = 0.0;
+  for (int k = 0; k < m; ++k) {
+    const int j = hj[k];
+    const double xx = hx[k], xy = hy[k], xz = hz[k], rr = hr[k];
+    const double r = std::sqrt(rr);
+    const double invR = rr > 0.0 ? 1.0 / r : 0.0;
+    const double w = 1.0 - r * invRc;
+    const double wR = LinearWeight ? w : std::pow(w, c.wPower);
+    const double xv = xx * (vix - vp[3 * j]) + xy * (viy - vp[3 * j + 1]) +
+                      xz * (viz - vp[3 * j + 2]);
+    const double xi = rng.uniformUnit(i, j) * invSqrtDt;
+    energy += c.halfARc * w * w;
+    const double fr = (a * w + wR * (sigma * xi - gamma * wR * xv * invR)) * invR;
+    double fx = fr * xx, fy = fr * xy, fz = fr * xz;
+    if constexpr (VertexRow) {
+      // Eq. 6: s = n_vertex . (x_core - x_vertex) = -n . x_ij, s < 0
+      // inside. The penalty acts on the core particle j along -n, i.e.
+      // +kPen (s + delta) n on the vertex i, as the pair force f_ij.
+      const double s = -(nn[0] * xx + nn[1] * xy + nn[2] * xz);
+      if (s > -c.delta) {
+        const double fpen = c.kPen * (s + c.delta);
+        fx += fpen * nn[0];
+        fy += fpen * nn[1];
+        fz += fpen * nn[2];
+      }
+      const int cj = j - c.nv;
+      if (rr < nearestR2[cj]) nearestR2[cj] = rr, nearestVertex[cj] = i;
+    }
+    fix += fx;
+    fiy += fy;
+    fiz += fz;
+    fp[3 * j] -= fx;
+    fp[3 * j + 1] -= fy;
+    fp[3 * j + 2] -= fz;
+  }
+  fp[3 * i] += fix;
+  fp[3 * i + 1] += fiy;
+  fp[3 * i + 2] += fiz;
+  return energy;
+}
+
+}  // namespace
 
 void SpheroidModel::pairForces(const Points& x, const Points& v, Points& f) {
   energies_.corePairs = 0.0;
@@ -185,70 +253,67 @@ void SpheroidModel::pairForces(const Points& x, const Points& v, Points& f) {
   std::fill(nearestVertex_.begin(), nearestVertex_.end(), -1);
   std::fill(nearestR2_.begin(), nearestR2_.end(), corePair_.rc * corePair_.rc);
 
-  cells_.build(x, corePair_.rc, CellBox::open());
+  // Verlet list with a skin (verletList.h), rebuilt only when a particle
+  // moved more than skin/2; no vertex-vertex pairs (membrane terms only).
+  // Its canonical order makes the sums below independent of when it was
+  // built, so a run is bitwise the same for any skin.
+  if (pairs_.needsRebuild(x)) pairs_.build(x, corePair_.rc, neighbourSkin_, nv_);
+  const int maxRow = pairs_.maxRowLength();
+  if (static_cast<int>(hitJ_.size()) < maxRow) {
+    hitJ_.resize(maxRow);
+    for (auto* h : {&hitX_, &hitY_, &hitZ_, &hitR2_}) h->resize(maxRow);
+  }
+
   const CounterRng rng(options_.seed, step_, rngStream::dpdPair);
-  const double invSqrtDt = 1.0 / std::sqrt(vv_.dt());
-  const int nv = nv_;
-  const double kPen = penaltyStrength_, delta = penaltyRange_;
   const DpdPairParams& pp = corePair_;
-  const double invRc = 1.0 / pp.rc;
-  const bool linearWeight = pp.wPower == 1.0;
-  const int* order = cells_.order().data();
+  const PairRowConstants c{1.0 / pp.rc, pp.a, pp.gamma, pp.sigma, 0.5 * pp.a * pp.rc,
+                           pp.wPower, 1.0 / std::sqrt(vv_.dt()), penaltyStrength_,
+                           penaltyRange_, nv_};
+  const bool linear = pp.wPower == 1.0;
+  const int nv = nv_, n = nv_ + nc_;
+  const double rc2 = pp.rc * pp.rc;
+  const int* rowStart = pairs_.rowStarts();
+  const int* nb = pairs_.neighbours();
+  const double* __restrict xp = x.data();
   const double* vp = v.data();
   const double* np = normal_.data();
   double* fp = f.data();
+  int* __restrict hj = hitJ_.data();
+  double* __restrict hx = hitX_.data();
+  double* __restrict hy = hitY_.data();
+  double* __restrict hz = hitZ_.data();
+  double* __restrict hr = hitR2_.data();
+  double* nr2 = nearestR2_.data();
+  int* nvx = nearestVertex_.data();
   double energy = 0.0;
-  // Neighbour lists in cell order (cellList.h): raw arrays, no Eigen
-  // temporaries in the loop; i, j are the original particle indices.
-  cells_.forEachNeighbourList([&](int a, int n, const int* b, const double* dx,
-                                  const double* dy, const double* dz, const double* r2) {
-    const int i = order[a];
-    const bool iShell = i < nv;
-    const double vix = vp[3 * i], viy = vp[3 * i + 1], viz = vp[3 * i + 2];
-    double fix = 0.0, fiy = 0.0, fiz = 0.0;
-    for (int k = 0; k < n; ++k) {
-      const int j = order[b[k]];
-      const bool jShell = j < nv;
-      if (iShell && jShell) continue;  // vertex-vertex: membrane terms only
-      const double xx = dx[k], xy = dy[k], xz = dz[k], rr = r2[k];
-      const double r = std::sqrt(rr);
-      const double invR = rr > 0.0 ? 1.0 / r : 0.0;
-      const double w = 1.0 - r * invRc;
-      const double wR = linearWeight ? w : std::pow(w, pp.wPower);
-      const double xv = xx * (vix - vp[3 * j]) + xy * (viy - vp[3 * j + 1]) +
-                        xz * (viz - vp[3 * j + 2]);
-      const double xi = rng.uniformUnit(i, j) * invSqrtDt;
-      energy += 0.5 * pp.a * pp.rc * w * w;
-      const double fr = (pp.a * w + wR * (pp.sigma * xi - pp.gamma * wR * xv * invR)) * invR;
-      double fx = fr * xx, fy = fr * xy, fz = fr * xz;
-      if (iShell || jShell) {
-        // Eq. 6: s = n_vertex . (x_core - x_vertex), s < 0 inside.
-        const int vtx = iShell ? i : j, core = iShell ? j : i;
-        const double* nn = np + 3 * vtx;
-        const double sgn = iShell ? -1.0 : 1.0;
-        const double s = sgn * (nn[0] * xx + nn[1] * xy + nn[2] * xz);
-        if (s > -delta) {
-          // Force on the core particle along -n; as the pair force f_ij
-          // acts on i, flip it when i is the vertex.
-          const double fpen = -kPen * (s + delta) * sgn;
-          fx += fpen * nn[0];
-          fy += fpen * nn[1];
-          fz += fpen * nn[2];
-        }
-        const int c = core - nv;
-        if (rr < nearestR2_[c]) nearestR2_[c] = rr, nearestVertex_[c] = vtx;
-      }
-      fix += fx;
-      fiy += fy;
-      fiz += fz;
-      fp[3 * j] -= fx;
-      fp[3 * j + 1] -= fy;
-      fp[3 * j + 2] -= fz;
+  // Each row: a branch-free filter of the listed pairs to those within rc
+  // (every candidate is written, only hits advance m), then their forces.
+  for (int i = 0; i < n; ++i) {
+    const int kBegin = rowStart[i], kEnd = rowStart[i + 1];
+    if (kBegin == kEnd) continue;
+    const double xix = xp[3 * i], xiy = xp[3 * i + 1], xiz = xp[3 * i + 2];
+    int m = 0;
+    for (int k = kBegin; k < kEnd; ++k) {
+      const int j = nb[k];
+      const double dx = xix - xp[3 * j], dy = xiy - xp[3 * j + 1], dz = xiz - xp[3 * j + 2];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      hj[m] = j;
+      hx[m] = dx;
+      hy[m] = dy;
+      hz[m] = dz;
+      hr[m] = r2;
+      m += (r2 < rc2);
     }
-    fp[3 * i] += fix;
-    fp[3 * i + 1] += fiy;
-    fp[3 * i + 2] += fiz;
-  });
+    if (m == 0) continue;
+    if (i < nv) {
+      const double* nn = np + 3 * i;
+      energy += linear ? pairRow<true, true>(c, rng, i, m, hj, hx, hy, hz, hr, vp, nn, fp, nr2, nvx)
+                       : pairRow<true, false>(c, rng, i, m, hj, hx, hy, hz, hr, vp, nn, fp, nr2, nvx);
+    } else {
+      energy += linear ? pairRow<false, true>(c, rng, i, m, hj, hx, hy, hz, hr, vp, np, fp, nr2, nvx)
+                       : pairRow<false, false>(c, rng, i, m, hj, hx, hy, hz, hr, vp, np, fp, nr2, nvx);
+    }
+  }
   energies_.corePairs = energy;
 }
 

@@ -40,6 +40,7 @@
 #include "patchLoad.h"
 #include "spheroidParameters.h"
 #include "velocityVerlet.h"
+#include "verletList.h"
 #include "wlcPowSpring.h"
 
 namespace dpd {
@@ -62,6 +63,9 @@ struct SpheroidModelOptions {
   SpontaneousAngle spontaneousAngle = SpontaneousAngle::Fedosov;
   double penaltyRange = -1.0;  // delta of eq. 6 [model length]; < 0: rc / 4
   double lambda = 0.5;         // velocity-Verlet lambda (Groot-Warren)
+  // Skin of the core's pair list [model length] (verletList.h); < 0: rc / 10.
+  // It changes only the speed: the trajectory is bitwise the same for any skin.
+  double neighbourSkin = -1.0;
   std::uint64_t seed = 1;
 };
 
@@ -131,6 +135,8 @@ class SpheroidModel {
   // Core particles outside the shell by the exact winding-number test
   // (costs Nc x Nt: call it at write times, not every step).
   int countLeakedCore() const;
+  // The core's pair list (for diagnostics: numBuilds(), numPairs()).
+  const VerletList& pairList() const { return pairs_; }
 
  private:
   void computeForces(const Points& x, const Points& v, Points& f);
@@ -158,7 +164,11 @@ class SpheroidModel {
 
   // Scratch, sized once
   Points xShell_, fShell_, normal_;
-  CellList cells_;
+  CellList cells_;  // core relaxation at set-up
+  VerletList pairs_;
+  double neighbourSkin_ = 0.0;
+  std::vector<int> hitJ_;  // one row's pairs within rc (pairForces)
+  std::vector<double> hitX_, hitY_, hitZ_, hitR2_;
   std::vector<int> nearestVertex_;
   std::vector<double> nearestR2_;
 };
