@@ -40,6 +40,15 @@ void VelocityVerlet::drift(ParticleState& s) const {
   const double* __restrict f = s.f.data();
   double* __restrict vt = predictsSeparately() ? s.vTilde.data() : nullptr;
   const bool unit = s.invMass.size() == 0;
+  if (unit && !vt) {
+    // Unit masses, lambda = 1/2 (the common case): one flat loop over 3N
+    // numbers, the same operations as below (a = f).
+    for (int d = 0; d < 3 * n; ++d) {
+      x[d] += dt_ * v[d] + h2 * f[d];
+      v[d] += h * f[d];
+    }
+    return;
+  }
   for (int i = 0; i < n; ++i) {
     const double im = unit ? 1.0 : s.invMass[i];
     for (int d = 3 * i; d < 3 * i + 3; ++d) {
@@ -57,6 +66,10 @@ void VelocityVerlet::kick(ParticleState& s) const {
   double* __restrict v = s.v.data();
   const double* __restrict f = s.f.data();
   const bool unit = s.invMass.size() == 0;
+  if (unit) {
+    for (int d = 0; d < 3 * n; ++d) v[d] += h * f[d];
+    return;
+  }
   for (int i = 0; i < n; ++i) {
     const double hm = unit ? h : h * s.invMass[i];
     for (int d = 3 * i; d < 3 * i + 3; ++d) v[d] += hm * f[d];
