@@ -16,8 +16,12 @@
 // forces are added in one fused pass over the triangles (same forces as the
 // two kernels; membraneForceSetTest.cpp checks it).
 // Scratch arrays are allocated once in the constructor: compute() does not
-// allocate. Timing (1940 vertices, one core): about 190 us per compute(),
-// WLC-POW ~25 %, bending ~45 %, geometry + area + volume ~30 %.
+// allocate. computeWithViscosity() adds the membrane viscosity (eqs. 3-5)
+// and, for WLC-POW, evaluates springs, bending and viscosity in one pass
+// over the edges (membraneEdgeForces.h); this is what SpheroidModel calls.
+// Measured by callgrind (1940 vertices, bench/README.md): per step about
+// 2.8 M instructions in the fused edge pass, 0.8 M in the triangle passes
+// (geometry, area and volume).
 #ifndef DPDCORE_MEMBRANEFORCES_H
 #define DPDCORE_MEMBRANEFORCES_H
 

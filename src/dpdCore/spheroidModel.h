@@ -12,7 +12,10 @@
 //         (eqs. 3-5, membraneViscosity.h);
 //       - DPD pair forces (eq. 2 + Groot-Warren dissipative and random
 //         forces) core-core and core-vertex; vertex-vertex pairs interact
-//         only through the membrane terms;
+//         only through the membrane terms. The pairs come from a Verlet
+//         list with a skin (verletList.h, options.neighbourSkin), rebuilt
+//         only when a particle moved more than skin/2; its canonical order
+//         makes the run bitwise the same for any skin (corePairRow.h);
 //       - the penalty force of eq. 6 and the bounce-back safeguard
 //         (shellContainment.h), which keep the core inside;
 //       - external forces: a patch load (patchLoad.h) and/or a callback set
@@ -23,6 +26,9 @@
 //     Everything is in model units (unitScaling.h). The state needed to
 //     continue a run is (x, v, step, seed): the random numbers are
 //     counter-based.
+//
+//     Speed (bench/README.md): the membrane's spring, bending and
+//     viscosity terms run in one pass over the edges (membraneEdgeForces.h).
 //
 // SourceFiles
 //     spheroidModel.cpp
