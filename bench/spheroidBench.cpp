@@ -79,6 +79,10 @@ int main(int argc, char** argv) {
   }
   std::printf("spheroidBench: %ld / %ld steps, %d repeats, median of CPU time, one core\n",
               steps, steps / 4, repeats);
+  // Recorded figures (bench/README.md, same command, shared 2-vCPU EPYC):
+  // printed for comparison only, nothing is checked against them.
+  std::printf("recorded 2026-12-14: shell alone 2960-3193 steps/s before issue 3 (commit "
+              "5bfbf25), 3282-3520 after; shell + core 529-559 before, 1141-1210 after\n");
   if (which != "core") run("shell alone (Table 1)", false, steps, repeats, 5000.0);
   if (which != "shell") run("shell + core (Table 1)", true, steps / 4, repeats, 1000.0);
   return 0;
