@@ -16,8 +16,12 @@
 // forces are added in one fused pass over the triangles (same forces as the
 // two kernels; membraneForceSetTest.cpp checks it).
 // Scratch arrays are allocated once in the constructor: compute() does not
-// allocate. Timing (1940 vertices, one core): about 190 us per compute(),
-// WLC-POW ~25 %, bending ~45 %, geometry + area + volume ~30 %.
+// allocate. computeWithViscosity() adds the membrane viscosity (eqs. 3-5)
+// and, for WLC-POW, evaluates springs, bending and viscosity in one pass
+// over the edges (membraneEdgeForces.h); this is what SpheroidModel calls.
+// Measured by callgrind (1940 vertices, bench/README.md): per step about
+// 2.8 M instructions in the fused edge pass, 0.8 M in the triangle passes
+// (geometry, area and volume).
 #ifndef DPDCORE_MEMBRANEFORCES_H
 #define DPDCORE_MEMBRANEFORCES_H
 
@@ -25,7 +29,9 @@
 
 #include "areaConstraint.h"
 #include "bendingForce.h"
+#include "membraneEdgeForces.h"
 #include "membraneGeometry.h"
+#include "membraneViscosity.h"
 #include "neoHookeanTriangle.h"
 #include "skalakTriangle.h"
 #include "volumeConstraint.h"
@@ -68,6 +74,23 @@ class MembraneForceSet {
   // x or f has not Nv columns, InstabilityError from the springs (l >= lmax).
   EnergyBreakdown compute(const Points& x, Points& f);
 
+  // compute(x, f) followed by addMembraneViscosity(visc, edges, x, v, dt,
+  // seed, step, f) on the edges of the topology (membraneViscosity.h): the
+  // conservative forces plus the membrane viscosity and its random force.
+  // x, v, f may have more than Nv columns (the first Nv are the shell; the
+  // rest is not touched), so a caller with more particles needs no copies.
+  // For the WLC-POW law with uniform noise the spring, bending and
+  // viscosity terms of each edge are evaluated in one pass
+  // (membraneEdgeForces.h): the same forces to round-off. Throws as
+  // compute() and addMembraneViscosity do.
+  EnergyBreakdown computeWithViscosity(const Points& x, const Points& v,
+                                       const MembraneViscosityParams& visc, double dt,
+                                       std::uint64_t seed, std::uint64_t step, Points& f);
+  // True if computeWithViscosity takes the fused edge pass.
+  bool fusesEdgeTerms(const MembraneViscosityParams& visc) const {
+    return !fusedEdges_.empty() && !visc.gaussianNoise;
+  }
+
   // Total area and enclosed volume at x, without forces.
   void measure(const Points& x, double& totalArea, double& volume);
 
@@ -89,6 +112,12 @@ class MembraneForceSet {
   AreaConstraint area_;
   VolumeConstraint volume_;
   TriangleGeometry geo_;  // scratch, sized once
+  std::vector<Edge> edges_;                // the topology's edges (viscosity)
+  std::vector<MembraneEdge> fusedEdges_;   // WLC-POW only, else empty
+  Points xScratch_, fScratch_;             // shell copies, unfused path only
+
+  // The area and volume forces and energies into e (geometry pass done).
+  void addAreaVolume(const Points& x, EnergyBreakdown& e, Points& f);
 };
 
 }  // namespace dpd

@@ -12,7 +12,10 @@
 //         (eqs. 3-5, membraneViscosity.h);
 //       - DPD pair forces (eq. 2 + Groot-Warren dissipative and random
 //         forces) core-core and core-vertex; vertex-vertex pairs interact
-//         only through the membrane terms;
+//         only through the membrane terms. The pairs come from a Verlet
+//         list with a skin (verletList.h, options.neighbourSkin), rebuilt
+//         only when a particle moved more than skin/2; its canonical order
+//         makes the run bitwise the same for any skin (corePairRow.h);
 //       - the penalty force of eq. 6 and the bounce-back safeguard
 //         (shellContainment.h), which keep the core inside;
 //       - external forces: a patch load (patchLoad.h) and/or a callback set
@@ -23,6 +26,9 @@
 //     Everything is in model units (unitScaling.h). The state needed to
 //     continue a run is (x, v, step, seed): the random numbers are
 //     counter-based.
+//
+//     Speed (bench/README.md): the membrane's spring, bending and
+//     viscosity terms run in one pass over the edges (membraneEdgeForces.h).
 //
 // SourceFiles
 //     spheroidModel.cpp
@@ -40,6 +46,7 @@
 #include "patchLoad.h"
 #include "spheroidParameters.h"
 #include "velocityVerlet.h"
+#include "verletList.h"
 #include "wlcPowSpring.h"
 
 namespace dpd {
@@ -62,6 +69,9 @@ struct SpheroidModelOptions {
   SpontaneousAngle spontaneousAngle = SpontaneousAngle::Fedosov;
   double penaltyRange = -1.0;  // delta of eq. 6 [model length]; < 0: rc / 4
   double lambda = 0.5;         // velocity-Verlet lambda (Groot-Warren)
+  // Skin of the core's pair list [model length] (verletList.h); < 0: rc / 10.
+  // It changes only the speed: the trajectory is bitwise the same for any skin.
+  double neighbourSkin = -1.0;
   std::uint64_t seed = 1;
 };
 
@@ -131,6 +141,8 @@ class SpheroidModel {
   // Core particles outside the shell by the exact winding-number test
   // (costs Nc x Nt: call it at write times, not every step).
   int countLeakedCore() const;
+  // The core's pair list (for diagnostics: numBuilds(), numPairs()).
+  const VerletList& pairList() const { return pairs_; }
 
  private:
   void computeForces(const Points& x, const Points& v, Points& f);
@@ -158,7 +170,11 @@ class SpheroidModel {
 
   // Scratch, sized once
   Points xShell_, fShell_, normal_;
-  CellList cells_;
+  CellList cells_;  // core relaxation at set-up
+  VerletList pairs_;
+  double neighbourSkin_ = 0.0;
+  std::vector<int> hitJ_;  // one row's pairs within rc (pairForces)
+  std::vector<double> hitX_, hitY_, hitZ_, hitR2_;
   std::vector<int> nearestVertex_;
   std::vector<double> nearestR2_;
 };
