@@ -88,7 +88,7 @@ FitResult fitParameters(const Observations& obs, const ModelFunction& model,
     return r;
   }
   r.ok = true;
-  r.chi2 = e0.chi2;
+  r.chi2 = r.startChi2 = e0.chi2;
   r.offset = e0.offset;
   r.values = start;
   r.series = e0.series;
@@ -101,7 +101,7 @@ FitResult fitParameters(const Observations& obs, const ModelFunction& model,
   nlopt::opt o(k == 1 ? nlopt::LN_BOBYQA : nlopt::LN_BOBYQA, static_cast<unsigned>(k));
   o.set_lower_bounds(std::vector<double>(k, 0.0));
   o.set_upper_bounds(std::vector<double>(k, 1.0));
-  o.set_initial_step(0.15);
+  o.set_initial_step(opt.initialStep);
   o.set_xtol_abs(2e-3);
   o.set_maxeval(opt.maxEvaluations);
   o.set_min_objective(

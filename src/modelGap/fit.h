@@ -43,6 +43,8 @@ struct FitOptions {
   int maxEvaluations = 40;
   bool uncertainties = true;
   double hessianStep = 0.03;
+  double initialStep = 0.15;       // BOBYQA's first step (unit coordinates)
+  double fineInitialStep = 0.05;   // the same for the fine-shell stage (workflow.h)
 };
 
 struct FitResult {
@@ -52,6 +54,7 @@ struct FitResult {
   std::vector<double> sigmas;        // their standard uncertainties
   double offset = 0;
   double chi2 = 0;
+  double startChi2 = 0;              // at the starting point
   int evaluations = 0, failedEvaluations = 0;
   Series series;                     // the model at the fit
 };

@@ -8,6 +8,11 @@
 //   modelGapSynthetic hidden <effect|none> [options]   generate + run +
 //       check: exit 0 if the hidden effect is named (none: nothing named)
 //       and the gap shrinks by at least half
+//   modelGapSynthetic decompose <effect|none> [options]   where the
+//       after-fit residual comes from: noise, the data's seed, the coarse
+//       shell with and without the correction at the TRUE parameters
+//       (lines "DECOMPOSE ...": RMSE of the mean strain, the segments and
+//       all columns at each one's best clock offset; workflow.h)
 // Options: -seed N (model seed of the data, default 11), -noise f (2e-2),
 //   -offset s (4e-3), -dataVertices N (642), -modelVertices N (162),
 //   -threads N (2), -rounds N (1), -report <dir> (write the report there)
@@ -15,9 +20,12 @@
 // The experiment is the small shell of tutorials/spheroidCompression's
 // -test (80 um, the force scaled with D0: 560 pN) under the schedule of
 // compressionModel.h (ramp 0.02-0.05 s, hold to 0.12 s, release to 0.14 s,
-// end 0.22 s), no core. Options also: -modelErrorVertices N (642; 0 = off).
+// end 0.22 s), no core. Options also: -modelErrorVertices N (642; 0 = off),
+// -fineEvaluations N (12: runs of that fine shell per fit, workflow.h),
+// -maxEvaluations N (40: runs of the coarse surrogate per fit).
 
 
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <map>
@@ -25,6 +33,7 @@
 
 #include "effects.h"
 #include "report.h"
+#include "series.h"
 #include "synthetic.h"
 #include "workflow.h"
 
@@ -54,6 +63,100 @@ bool hiddenVariant(const std::string& effect, ModelVariant& v) {
   return false;
 }
 
+// RMSE per column class of a model series against observations at its best
+// clock offset: mean strain, segment strains (RMS over the points), all
+// (overallRmse: the mean square over every column, the workflow's measure).
+struct Rmse {
+  double strain = 0, segments = 0, all = 0, offset = 0;
+};
+Rmse rmseOf(const Observations& obs, const Series& m, double maxOffset) {
+  const Evaluation e = evaluate(obs, [&](const ModelVariant&) { return m; }, {}, {}, {}, maxOffset);
+  if (!e.ok) throw std::runtime_error("decompose: " + e.message);
+  const std::vector<WindowStats> w = analyseGap(obs, m, e.offset, {});
+  Rmse r;
+  r.offset = e.offset;
+  r.all = overallRmse(w);
+  double ss = 0;
+  int n = 0;
+  for (const WindowStats& x : w) {
+    if (x.column == "strain") r.strain = x.rmse;
+    if (x.column.rfind("segmentStrain", 0) == 0) ss += x.rmse * x.rmse, ++n;
+  }
+  r.segments = n ? std::sqrt(ss / n) : 0.0;
+  return r;
+}
+
+// Where the after-fit residual comes from (decompose mode): the data
+// without noise are compared with (a) the noise itself, (b) the data's
+// own resolution at the model's seed, (c) the workflow's coarse shell at
+// the TRUE parameters (the best any fit of the right effect can do, up to
+// the offset), (d) the same with the workflow's discretisation
+// correction, (e) the coarse model as given (the effect's own size).
+int decompose(const std::string& what, std::map<std::string, std::string>& o) {
+  ModelVariant v;
+  if (!hiddenVariant(what, v)) {
+    std::cerr << "unknown hidden effect " << what << "\n";
+    return 2;
+  }
+  const std::uint64_t seed = std::stoull(o["seed"]);
+  SyntheticOptions so;
+  so.noiseFraction = std::stod(o["noise"]);
+  so.clockOffset = std::stod(o["offset"]);
+  so.noiseSeed = seed + 1000;
+  CompressionSetup fine = smallSetup(std::stoi(o["dataVertices"]), seed);
+  fine.sampleInterval = 0.0025;
+  const Series sd = simulateCompression(fine, v);
+  const DataTable noisy = syntheticDataFrom(sd, fine.numPoints, so);
+  SyntheticOptions clean = so;
+  clean.noiseFraction = 0;
+  const DataTable exact = syntheticDataFrom(sd, fine.numPoints, clean);
+  const std::vector<std::string> cols = compressionColumns(fine.numPoints);
+  const Observations on = selectObservations(noisy, {}, cols);
+  Observations oc = selectObservations(exact, {}, cols);
+  oc.sigma = on.sigma;
+  const double mo = 0.01;
+  auto line = [](const std::string& what, const Rmse& r) {
+    std::cout << "DECOMPOSE " << what << ": strain " << r.strain << " segments " << r.segments
+              << " all " << r.all << " (offset " << r.offset << ")\n";
+  };
+  {
+    Rmse r;
+    double ss = 0, sn = 0;
+    int n = 0;
+    for (size_t c = 0; c < on.names.size(); ++c) {
+      double s = 0;
+      for (size_t i = 0; i < on.time.size(); ++i) s += std::pow(on.values[c][i] - oc.values[c][i], 2);
+      s /= on.time.size();
+      if (on.names[c] == "strain") r.strain = std::sqrt(s);
+      if (on.names[c].rfind("segmentStrain", 0) == 0) sn += s, ++n;
+      ss += s;
+    }
+    r.segments = std::sqrt(sn / n);
+    r.all = std::sqrt(ss / on.names.size());
+    line("noise (data - exact data)", r);
+  }
+  CompressionSetup fine1 = smallSetup(std::stoi(o["modelErrorVertices"]), 1);
+  CompressionSetup coarse = smallSetup(std::stoi(o["modelVertices"]), 1);
+  coarse.timeStep = std::min(stableTimeStep(coarse, {}), stableTimeStep(coarse, v));
+  fine1.timeStep = std::min(stableTimeStep(fine1, {}), stableTimeStep(fine1, v));
+  const Series f1 = simulateCompression(fine1, v), f0 = simulateCompression(fine1, {});
+  const Series c1 = simulateCompression(coarse, v), c0 = simulateCompression(coarse, {});
+  Series corr = c0;
+  for (size_t c = 0; c < c0.names.size(); ++c) {
+    const std::vector<double> y = resample(f0.time, f0.values[f0.find(c0.names[c])], c0.time);
+    for (size_t i = 0; i < c0.time.size(); ++i) corr.values[c][i] = y[i] - c0.values[c][i];
+  }
+  line("correction shell, model seed, true parameters vs exact data (floor of a correction at the fit)", rmseOf(oc, f1, mo));
+  line("correction shell, model seed, as given vs exact data", rmseOf(oc, f0, mo));
+  line("coarse, true parameters vs exact data (resolution + seed)", rmseOf(oc, c1, mo));
+  line("coarse + correction, true parameters vs exact data", rmseOf(oc, applyCorrection(c1, &corr), mo));
+  line("coarse + correction, as given vs exact data (the effect)", rmseOf(oc, applyCorrection(c0, &corr), mo));
+  line("coarse, as given vs exact data", rmseOf(oc, c0, mo));
+  line("coarse + correction, true parameters vs noisy data", rmseOf(on, applyCorrection(c1, &corr), mo));
+  line("coarse + correction, as given vs noisy data", rmseOf(on, applyCorrection(c0, &corr), mo));
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -66,7 +169,8 @@ int main(int argc, char** argv) {
                                           {"offset", "0.004"},     {"dataVertices", "642"},
                                           {"modelVertices", "162"}, {"threads", "2"},
                                           {"rounds", "1"},         {"report", ""},
-                                          {"modelErrorVertices", "642"}};
+                                          {"modelErrorVertices", "642"}, {"fineEvaluations", "12"},
+                                          {"maxEvaluations", "40"}};
   int a = 3;
   std::string out;
   if (mode == "generate") {
@@ -83,7 +187,9 @@ int main(int argc, char** argv) {
     o[k.substr(1)] = argv[++a];
   }
   try {
+    if (mode == "decompose") return decompose(what, o);
     DataTable data;
+    std::vector<double> knownSigma;  // per data column (hidden, generate)
     const std::uint64_t seed = std::stoull(o["seed"]);
     if (mode == "generate" || mode == "hidden") {
       ModelVariant v;
@@ -97,7 +203,7 @@ int main(int argc, char** argv) {
       so.noiseSeed = seed + 1000;
       CompressionSetup fine = smallSetup(std::stoi(o["dataVertices"]), seed);
       fine.sampleInterval = 0.0025;
-      data = syntheticData(fine, v, so);
+      data = syntheticData(fine, v, so, &knownSigma);
       data.file = "synthetic(" + what + ", seed " + o["seed"] + ")";
       if (mode == "generate") {
         writeDataTable(out, data, "synthetic compression data, hidden effect: see the generator");
@@ -117,8 +223,9 @@ int main(int argc, char** argv) {
     wo.threads = std::stoi(o["threads"]);
     wo.maxEffects = std::stoi(o["rounds"]);
     wo.fit.maxOffset = 0.01;
-    wo.fit.maxEvaluations = 40;
+    wo.fit.maxEvaluations = std::stoi(o["maxEvaluations"]);
     wo.modelErrorVertices = std::stoi(o["modelErrorVertices"]);
+    wo.fineEvaluations = std::stoi(o["fineEvaluations"]);
     const Observations obs = selectObservations(data, {}, compressionColumns(model.numPoints));
     for (size_t c = 0; c < obs.names.size(); ++c)
       if (c < 2 || obs.names[c] == "projectedArea")
@@ -127,11 +234,30 @@ int main(int argc, char** argv) {
     std::cout << summary(r);
     if (!o["report"].empty()) writeReport(o["report"], r.observations, r, wo);
     if (mode != "hidden") return 0;
+    // The check, on the RMSE in excess of the KNOWN noise of the data (the
+    // generator's sigma per column; the workflow itself only estimated it):
+    // sqrt(mean over columns of max(RMSE_c^2 - sigma_c^2, 0)), phase "all";
+    // the RMSE of a perfect model is the noise, not 0. The plain RMSE is
+    // printed alongside.
     const RoundResult& r0 = r.rounds.front();
     const std::string named = r0.named >= 0 ? r0.ranking[r0.named].effect.name : "none";
-    const double before = overallGap(r0.gapOriginal), after = overallGap(r0.gapAfter);
-    std::cout << "RESULT hidden " << what << " named " << named << " gap " << before << " -> " << after
-              << " ratio " << (before > 0 ? after / before : 0) << "\n";
+    auto excess = [&](const std::vector<WindowStats>& w) {
+      double s = 0;
+      int n = 0;
+      for (const WindowStats& x : w) {
+        if (x.phase != "all") continue;
+        const int k = data.find(x.column) - 1;  // knownSigma is after time
+        const double sk = k >= 0 && k < static_cast<int>(knownSigma.size()) ? knownSigma[k] : 0.0;
+        s += std::max(x.rmse * x.rmse - sk * sk, 0.0), ++n;
+      }
+      return n ? std::sqrt(s / n) : 0.0;
+    };
+    const double before = excess(r0.gapOriginal), after = excess(r0.gapAfter);
+    const double rb = overallRmse(r0.gapOriginal), ra = overallRmse(r0.gapAfter);
+    std::cout << "RESULT hidden " << what << " seed " << seed << " named " << named
+              << " gap beyond the known noise " << before << " -> " << after << " ratio "
+              << (before > 0 ? after / before : 0) << "; RMSE " << rb << " -> " << ra << " ratio "
+              << (rb > 0 ? ra / rb : 0) << "\n";
     if (named != what) return 1;
     if (what != "none" && !(after <= 0.5 * before)) return 1;
     return 0;

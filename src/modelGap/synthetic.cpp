@@ -7,12 +7,17 @@
 namespace modelGap {
 
 DataTable syntheticData(const CompressionSetup& fine, const ModelVariant& hidden,
-                        const SyntheticOptions& opt) {
-  const Series s = simulateCompression(fine, hidden);
+                        const SyntheticOptions& opt, std::vector<double>* sigmaOut) {
+  return syntheticDataFrom(simulateCompression(fine, hidden), fine.numPoints, opt, sigmaOut);
+}
+
+DataTable syntheticDataFrom(const Series& s, int numPoints, const SyntheticOptions& opt,
+                            std::vector<double>* sigmaOut) {
+  if (sigmaOut) sigmaOut->clear();
   std::vector<std::string> cols = opt.columns;
   if (cols.empty()) {
     cols.push_back("strain");
-    for (int k = 0; k < fine.numPoints; ++k) cols.push_back("segmentStrain" + std::to_string(k));
+    for (int k = 0; k < numPoints; ++k) cols.push_back("segmentStrain" + std::to_string(k));
     cols.push_back("projectedArea");
   }
   DataTable t;
@@ -32,6 +37,7 @@ DataTable syntheticData(const CompressionSetup& fine, const ModelVariant& hidden
     const bool isStrain = cols[c].find("train") != std::string::npos;
     const auto m2 = std::minmax_element(y.begin(), y.end());
     const double sigma = opt.noiseFraction * (isStrain ? strainRange : *m2.second - *m2.first);
+    if (sigmaOut) sigmaOut->push_back(sigma);
     std::vector<double> v(y.size());
     for (size_t i = 0; i < y.size(); ++i)
       v[i] = y[i] + sigma * rng.gaussian(static_cast<int>(i), static_cast<int>(c));

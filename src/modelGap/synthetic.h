@@ -31,7 +31,12 @@ struct SyntheticOptions {
 };
 
 DataTable syntheticData(const CompressionSetup& fine, const ModelVariant& hidden,
-                        const SyntheticOptions& opt);
+                        const SyntheticOptions& opt, std::vector<double>* sigma = nullptr);
+// The same from a model series already run (numPoints outline points);
+// sigma (if given) receives the noise standard deviation of every data
+// column (after time, in the table's order): the KNOWN noise of the data.
+DataTable syntheticDataFrom(const Series& s, int numPoints, const SyntheticOptions& opt,
+                            std::vector<double>* sigma = nullptr);
 
 }  // namespace modelGap
 

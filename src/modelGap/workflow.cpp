@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -65,6 +66,89 @@ double roundTimeStep(const CompressionSetup& setup, const ModelVariant& base,
   return dt;
 }
 
+// The discretisation correction at a variant (workflow.h): d = m_fine -
+// m_coarse on the coarse run's time base.
+Series correctionAt(const CompressionSetup& coarse, const CompressionSetup& fine,
+                    const ModelVariant& v) {
+  const Series sc = simulateCompression(coarse, v);
+  const Series sf = simulateCompression(fine, v);
+  Series d = sc;
+  for (size_t c = 0; c < sc.names.size(); ++c) {
+    const std::vector<double> yf = resample(sf.time, sf.values[sf.find(sc.names[c])], sc.time);
+    for (size_t i = 0; i < sc.time.size(); ++i) d.values[c][i] = yf[i] - sc.values[c][i];
+  }
+  return d;
+}
+
+// The two shells of a fit: the coarse one (the surrogate the optimiser
+// calls) and, with a correction, the fine one; each with the smallest
+// stable step over the fit's parameters at their bounds.
+struct Shells {
+  CompressionSetup coarse, fine;
+  bool corrected = false;
+};
+
+// A fit on the two shells (workflow.h): the coarse shell + the correction
+// at the start point is the optimiser's surrogate (fitOptions
+// maxEvaluations runs); from its optimum the FINE shell itself is fitted
+// (fineEvaluations runs, a smaller first step), and its chi2, offset and
+// series are the result: every model is scored on the fine shell. The
+// uncertainties are those of the surrogate with the correction updated at
+// the result. `corr` is the correction at the start on entry, at the
+// result on return. Without a correction: the plain fit on `coarse`.
+FitResult correctedFit(const Observations& obs, const Shells& sh,
+                       const std::vector<FreeParameter>& params, const std::vector<double>& start,
+                       const ModelVariant& base, const FitOptions& fo, int fineEvaluations,
+                       Series& corr) {
+  auto surrogate = [&sh](const Series* d) -> ModelFunction {
+    const CompressionSetup* cs = &sh.coarse;
+    return [cs, d](const ModelVariant& v) { return applyCorrection(simulateCompression(*cs, v), d); };
+  };
+  if (!sh.corrected) return fitParameters(obs, surrogate(nullptr), params, start, base, fo);
+  FitOptions f1 = fo;
+  f1.uncertainties = false;  // at the final correction, below
+  FitResult r = fitParameters(obs, surrogate(&corr), params, start, base, f1);
+  if (!r.ok) return r;
+  const CompressionSetup* fs = &sh.fine;
+  const ModelFunction fine = [fs](const ModelVariant& v) { return simulateCompression(*fs, v); };
+  FitOptions f2 = fo;
+  f2.uncertainties = false;
+  f2.maxEvaluations = params.empty() ? 0 : fineEvaluations;
+  f2.initialStep = fo.fineInitialStep;
+  // The fine stage starts from the surrogate's optimum unless the fine shell
+  // is worse there than at the start (where the surrogate IS the fine shell:
+  // the correction was computed there), so that a candidate never scores
+  // worse than the model it extends
+  std::vector<double> fineStart = r.values;
+  int extra = 0;
+  if (!params.empty() && f2.maxEvaluations > 0) {
+    const Evaluation a = evaluate(obs, fine, params, r.values, base, fo.maxOffset);
+    ++extra;
+    if (!a.ok || r.startChi2 < a.chi2) fineStart = start;
+  }
+  const FitResult rf = fitParameters(obs, fine, params, fineStart, base, f2);
+  if (!rf.ok) {
+    r.ok = false;
+    r.message = "the fine shell at the surrogate's fit: " + rf.message;
+    return r;
+  }
+  const int evaluations = r.evaluations + rf.evaluations + extra;
+  const int failed = r.failedEvaluations + rf.failedEvaluations;
+  r = rf;
+  r.evaluations = evaluations, r.failedEvaluations = failed;
+  r.sigmas.assign(params.size(), std::numeric_limits<double>::infinity());
+  ModelVariant v = base;
+  for (size_t k = 0; k < params.size(); ++k) params[k].set(v, r.values[k]);
+  try {
+    corr = correctionAt(sh.coarse, sh.fine, v);
+  } catch (const std::exception& ex) {
+    return r;  // no uncertainties
+  }
+  r.evaluations += 2;
+  if (fo.uncertainties) fitUncertainties(obs, surrogate(&corr), params, base, fo, r);
+  return r;
+}
+
 // Residual-signature correlation (workflow.h)
 double signatureCorrelation(const Observations& obs, const Series& base, const Series& nominal,
                             double offset) {
@@ -79,11 +163,12 @@ double signatureCorrelation(const Observations& obs, const Series& base, const S
   return correlation(r, s);
 }
 
-CandidateResult runCandidate(const Observations& obs, const CompressionSetup& setup,
+CandidateResult runCandidate(const Observations& obs, const Shells& shells,
                              const ModelVariant& base, const std::vector<FreeParameter>& cal,
                              const std::vector<double>& calValues, const Effect& e,
                              const FitResult& calibrated, const FitOptions& fo,
-                             const Series* corr) {
+                             const Series& calibratedCorrection, int fineEvaluations) {
+  const CompressionSetup& setup = shells.coarse;
   CandidateResult c;
   c.effect = e;
   c.parameters = cal;
@@ -130,10 +215,26 @@ CandidateResult runCandidate(const Observations& obs, const CompressionSetup& se
     return c;
   }
   // This candidate's own fixed step (the smallest stable one over its bounds)
-  CompressionSetup own = setup;
-  own.timeStep = roundTimeStep(setup, base, cal, {e});
+  Shells own = shells;
+  own.coarse.timeStep = roundTimeStep(shells.coarse, base, cal, {e});
+  if (own.corrected) own.fine.timeStep = roundTimeStep(shells.fine, base, cal, {e});
+  // The correction at the start of the fit (the recalibrated model, effect
+  // off), with this candidate's steps
+  c.correction = calibratedCorrection;
+  if (own.corrected) {
+    ModelVariant v0 = base;
+    for (size_t k = 0; k < cal.size(); ++k) cal[k].set(v0, calValues[k]);
+    try {
+      c.correction = correctionAt(own.coarse, own.fine, v0);
+    } catch (const std::exception& ex) {
+      c.status = "failed";
+      c.message = std::string("the correction run failed: ") + ex.what();
+      return c;
+    }
+  }
+  const Series* corr = own.corrected ? &c.correction : nullptr;
   const ModelFunction model = [&own, corr](const ModelVariant& v) {
-    return applyCorrection(simulateCompression(own, v), corr);
+    return applyCorrection(simulateCompression(own.coarse, v), corr);
   };
   // The effect at its nominal strength: its signature, and the second of
   // two starting points of the fit (the better one is used), so that a
@@ -142,7 +243,7 @@ CandidateResult runCandidate(const Observations& obs, const CompressionSetup& se
   for (const FreeParameter& p : e.parameters) start.push_back(p.initial), nominal.push_back(p.nominal);
   const Evaluation en = evaluate(obs, model, c.parameters, nominal, base, fo.maxOffset);
   if (en.ok && en.chi2 < calibrated.chi2) start = nominal;
-  c.fit = fitParameters(obs, model, c.parameters, start, base, fo);
+  c.fit = correctedFit(obs, own, c.parameters, start, base, fo, fineEvaluations, c.correction);
   if (!c.fit.ok) {
     c.status = "failed";
     c.message = c.fit.message;
@@ -167,32 +268,28 @@ WorkflowResult runWorkflow(const Observations& obsIn, const CompressionSetup& se
   Observations& obs = res.observations;
   res.sigmaNoise = obs.sigma;
   res.sigmaModel.assign(obs.sigma.size(), 0.0);
-  // Discretisation correction (workflow.h)
-  Series corr;
-  if (opt.modelErrorVertices > 0) {
-    CompressionSetup fine = setupIn, coarse = setupIn;
-    fine.physical.numVertices = opt.modelErrorVertices;
+  // Discretisation correction (workflow.h): its RMS at the model as given
+  Shells shells0;
+  shells0.coarse = setupIn;
+  shells0.fine = setupIn;
+  shells0.corrected = opt.modelErrorVertices > 0;
+  shells0.fine.physical.numVertices = opt.modelErrorVertices;
+  if (shells0.corrected) {
+    CompressionSetup coarse = setupIn, fine = shells0.fine;
     coarse.timeStep = roundTimeStep(setupIn, ModelVariant{}, opt.calibration, {});
-    const Series sf = simulateCompression(fine, ModelVariant{});
-    const Series sc = simulateCompression(coarse, ModelVariant{});
-    corr = sc;
-    for (size_t c = 0; c < sc.names.size(); ++c) {
-      const int k = sf.find(sc.names[c]);
-      const std::vector<double> yf = resample(sf.time, sf.values[k], sc.time);
+    fine.timeStep = roundTimeStep(shells0.fine, ModelVariant{}, opt.calibration, {});
+    const Series corr = correctionAt(coarse, fine, ModelVariant{});
+    for (size_t c = 0; c < corr.names.size(); ++c) {
       double ss = 0;
-      for (size_t i = 0; i < sc.time.size(); ++i) {
-        corr.values[c][i] = yf[i] - sc.values[c][i];
-        ss += corr.values[c][i] * corr.values[c][i];
-      }
-      const int o = std::find(obs.names.begin(), obs.names.end(), sc.names[c]) - obs.names.begin();
-      if (o < static_cast<int>(obs.names.size())) res.sigmaModel[o] = std::sqrt(ss / sc.time.size());
+      for (double d : corr.values[c]) ss += d * d;
+      const int o = std::find(obs.names.begin(), obs.names.end(), corr.names[c]) - obs.names.begin();
+      if (o < static_cast<int>(obs.names.size())) res.sigmaModel[o] = std::sqrt(ss / corr.time.size());
     }
     if (opt.verbose)
       std::cout << "modelGap: discretisation correction (" << setupIn.physical.numVertices << " -> "
                 << opt.modelErrorVertices << " vertices), RMS on " << obs.names[0] << ": "
                 << res.sigmaModel[0] << " (noise " << res.sigmaNoise[0] << ")" << std::endl;
   }
-  const Series* correction = corr.time.empty() ? nullptr : &corr;
   res.numSamples = obs.numSamples();
   const int n = res.numSamples;
 
@@ -208,23 +305,31 @@ WorkflowResult runWorkflow(const Observations& obsIn, const CompressionSetup& se
     RoundResult rr;
     rr.base = base;
     rr.baseEffects = baseEffects;
-    CompressionSetup setup = setupIn;
-    setup.timeStep = roundTimeStep(setupIn, base, cal, {});
+    Shells shells = shells0;
+    shells.coarse.timeStep = roundTimeStep(setupIn, base, cal, {});
+    if (shells.corrected) shells.fine.timeStep = roundTimeStep(shells0.fine, base, cal, {});
+    const CompressionSetup& setup = shells.coarse;
     rr.timeStep = setup.timeStep;
-    const ModelFunction model = [&setup, correction](const ModelVariant& v) {
-      return applyCorrection(simulateCompression(setup, v), correction);
-    };
 
-    // The model as given, and recalibrated
-    FitOptions noFit = opt.fit;
-    noFit.maxEvaluations = 0;
+    // The model as given (the correction there makes it the fine shell's),
+    // and recalibrated (the correction updated at the fit)
+    ModelVariant given = base;
+    for (size_t k = 0; k < cal.size(); ++k) cal[k].set(given, calValues[k]);
+    Series corrGiven;
+    if (shells.corrected) corrGiven = correctionAt(shells.coarse, shells.fine, given);
     {
-      ModelVariant b = base;
-      for (size_t k = 0; k < cal.size(); ++k) cal[k].set(b, calValues[k]);
-      rr.original = fitParameters(obs, model, {}, {}, b, noFit);
+      const Series* cg = shells.corrected ? &corrGiven : nullptr;
+      const ModelFunction model = [&setup, cg](const ModelVariant& v) {
+        return applyCorrection(simulateCompression(setup, v), cg);
+      };
+      FitOptions noFit = opt.fit;
+      noFit.maxEvaluations = 0;
+      rr.original = fitParameters(obs, model, {}, {}, given, noFit);
     }
     if (!rr.original.ok) throw std::runtime_error("the model as given does not run: " + rr.original.message);
-    rr.calibrated = fitParameters(obs, model, cal, calValues, base, opt.fit);
+    Series corrCalibrated = corrGiven;
+    rr.calibrated = correctedFit(obs, shells, cal, calValues, base, opt.fit, opt.fineEvaluations,
+                                 corrCalibrated);
     if (!rr.calibrated.ok) throw std::runtime_error("recalibration failed: " + rr.calibrated.message);
     rr.kCalibrated = static_cast<int>(cal.size()) + 1;
     rr.bicCalibrated = bic(rr.calibrated.chi2, rr.kCalibrated, n);
@@ -246,8 +351,8 @@ WorkflowResult runWorkflow(const Observations& obsIn, const CompressionSetup& se
       for (size_t j = next++; j < catalogue.size(); j = next++) {
         FitOptions fo = opt.fit;
         fo.uncertainties = false;  // for the leaders only, below
-        rr.ranking[j] = runCandidate(obs, setup, base, cal, rr.calibrated.values, catalogue[j],
-                                     rr.calibrated, fo, correction);
+        rr.ranking[j] = runCandidate(obs, shells, base, cal, rr.calibrated.values, catalogue[j],
+                                     rr.calibrated, fo, corrCalibrated, opt.fineEvaluations);
         CandidateResult& c = rr.ranking[j];
         if (c.status == "ok") {
           c.bic = bic(c.fit.chi2, c.k, n);
@@ -283,6 +388,7 @@ WorkflowResult runWorkflow(const Observations& obsIn, const CompressionSetup& se
           CandidateResult& cj = rr.ranking[j];
           CompressionSetup own = setup;
           own.timeStep = roundTimeStep(setup, base, cal, {cj.effect});
+          const Series* correction = shells.corrected ? &cj.correction : nullptr;
           const ModelFunction m = [&own, correction](const ModelVariant& v) {
             return applyCorrection(simulateCompression(own, v), correction);
           };

@@ -32,25 +32,37 @@
 // bounds, so that a parameter's effect is never mixed with a change of
 // step (a stiff corner, e.g. bending x 30, slows only its own candidate).
 //
-// Discretisation correction (modelErrorVertices > 0): the workflow's
-// shell is coarse, and a real spheroid (or finer synthetic data) differs
-// from it by its discretisation error, systematic and 8 x the camera's
-// noise for 162 against 642 vertices (measured: RMS 0.02 on the mean
-// strain). Taken at face value, chi2 would reward any parameter that bends
-// the coarse model towards the fine one - measured: membrane viscosity
-// "found" with dBIC 444 in data without any hidden effect, even with that
-// error added to the noise. So the model as given is run once on a shell
-// of modelErrorVertices vertices (e.g. 642 for 162: one subdivision) and
-// once on its own, and the difference d(t) = m_fine - m_coarse, per
-// observable, is added to every coarse run (a first-order correction: exact
-// at the starting parameters, assumed to vary little with them). Known
-// weakness, measured: an effect that changes the timing (membrane
-// viscosity x 4) moves the error in time, the SI-time correction then
-// misfits by ~0.02 and the wrong candidate wins; correcting at the same
-// MODEL time t/tau (tau ~ eta_m/Y, paper eq. 18) is the next thing to try. The
-// report lists its RMS. Caveat: in the synthetic tests the data's shell IS
-// the correction's shell (642), so the correction is exact at the true
-// parameters; against a real spheroid it is only first order.
+// Discretisation (modelErrorVertices > 0): the workflow's shell is coarse,
+// and a real spheroid (or finer synthetic data) differs from it by its
+// discretisation error, systematic and 8 x the camera's noise for 162
+// against 642 vertices (measured: RMS 0.02 on the mean strain). Taken at
+// face value, chi2 would reward any parameter that bends the coarse model
+// towards the fine one (measured: membrane viscosity "found" with dBIC 444
+// in data without any hidden effect). So every fit runs on two shells:
+//   1. the surrogate: the coarse shell plus the correction d = m_fine -
+//      m_coarse (per observable, in time) computed at the fit's start point
+//      (the model as given; for a candidate the recalibrated model), fitted
+//      with maxEvaluations runs;
+//   2. the fine shell itself (modelErrorVertices vertices, e.g. 642 for
+//      162), fitted from the surrogate's optimum with fineEvaluations runs
+//      (first step fineInitialStep): its chi2, offset and series are the
+//      fit's result. The model as given, the recalibrated one and every
+//      candidate are scored on the fine shell alike.
+// Why stage 2 (measured with `modelGapSynthetic decompose <effect>`, 642-
+// vertex data, seed 11): the correction is exact only where it was
+// computed. The EFFECTS themselves act differently on the two shells, so
+// the coarse shell + the correction at the TRUE parameters of the data
+// still leaves 58-98 % of the effect's RMSE (prestress 58 %, core
+// compressibility 66 %, adhesion 80 %, membrane viscosity 80 %, wall
+// friction 98 %): no fit of the surrogate alone could halve the gap, and
+// for membrane viscosity (a change of timing) the correction misplaced in
+// time even made the true value worse than no correction, so another
+// candidate won. The surrogate finds the region, the fine shell decides.
+// Caveat: in the synthetic proof the data's shell IS the fine shell (642
+// vertices, another seed); a finer data shell (2562) differs from the 642
+// one by RMS 0.07 (decompose -dataVertices 2562): the shell is not
+// resolution-converged, so against a real spheroid the fine shell's own
+// discretisation error remains.
 #ifndef MODELGAP_WORKFLOW_H
 #define MODELGAP_WORKFLOW_H
 
@@ -71,7 +83,8 @@ struct WorkflowOptions {
   int threads = 2;
   int maxEffects = 1;                       // rounds (1: one effect, 2: a second one)
   FitOptions fit;
-  int modelErrorVertices = 0;               // 0: no model-form error term
+  int modelErrorVertices = 0;               // 0: no discretisation correction
+  int fineEvaluations = 12;                 // runs of the fine shell per fit (with a correction)
   std::vector<Phase> phases;                // empty: from the load schedule
   bool verbose = true;
 };
@@ -84,6 +97,7 @@ struct CandidateResult {
   std::vector<FreeParameter> parameters;
   int k = 0;
   double bic = 0, aic = 0, deltaBic = 0, deltaAic = 0, signatureCorrelation = 0;
+  Series correction;    // the discretisation correction at the fit (if on)
 };
 
 struct RoundResult {

@@ -3,7 +3,8 @@
 # line, column or entry, and writes nothing (no modelGap/ directory): a
 # data file with an unknown column, a missing column, an unknown unit,
 # time that does not increase, a NaN, an empty row; an effect whose bounds
-# exclude its default; an unknown effect type; a misspelt dictionary entry.
+# exclude its default; an unknown effect type; a misspelt dictionary entry;
+# a negative fineEvaluations.
 # Each run stops before the first model run (seconds).
 . "$(dirname "$0")/caseTestFunctions"
 
@@ -56,3 +57,5 @@ expectFailure "unknown effect type" system/modelGapDict 's/type prestress;/type 
     "unknown effect type 'prestres'" "membraneViscosity"
 expectFailure "misspelt entry" system/modelGapDict 's/^bicThreshold/bicTreshold/' \
     "bicTreshold"
+expectFailure "negative fineEvaluations" system/modelGapDict 's/^fineEvaluations .*;/fineEvaluations -3;/' \
+    "fineEvaluations" "must be >= 0"

@@ -45,7 +45,8 @@ Usage
         threads      | concurrent candidate fits                | no  | 2
         maxOffset    | clock-offset bracket [s]                 | no  | 0.01
         maxEvaluations | NLopt runs per fit                     | no  | 30
-        modelErrorVertices | finer shell for the model-form error (0: off) | no | 0
+        modelErrorVertices | fine shell: the correction and the final fit (0: off) | no | 0
+        fineEvaluations | runs of the fine shell per fit       | no  | 12
         catalogue    | sub-dictionary of effects (readModelGapDict.H) | yes |
     \endtable
 
@@ -130,7 +131,8 @@ int main(int argc, char *argv[])
         ({
             "data", "observables", "calibrate", "schedule", "sampleInterval",
             "bicThreshold", "rounds", "threads", "maxOffset",
-            "maxEvaluations", "modelErrorVertices", "catalogue"
+            "maxEvaluations", "modelErrorVertices", "fineEvaluations",
+            "catalogue"
         })
     );
     const dictionary& sch = gapDict.subDict("schedule");
@@ -185,6 +187,14 @@ int main(int argc, char *argv[])
     opt.fit.maxOffset = gapDict.getOrDefault<scalar>("maxOffset", 0.01);
     opt.fit.maxEvaluations = gapDict.getOrDefault<label>("maxEvaluations", 30);
     opt.modelErrorVertices = gapDict.getOrDefault<label>("modelErrorVertices", 0);
+    opt.fineEvaluations = gapDict.getOrDefault<label>("fineEvaluations", 12);
+    if (opt.modelErrorVertices < 0 || opt.fineEvaluations < 0)
+    {
+        FatalIOErrorInFunction(gapDict)
+            << "Entries 'modelErrorVertices' and 'fineEvaluations' must be >= 0, got "
+            << opt.modelErrorVertices << " and " << opt.fineEvaluations
+            << exit(FatalIOError);
+    }
 
     // The data
     fileName dataFile = gapDict.get<fileName>("data").expand();
