@@ -59,6 +59,12 @@ void writeReport(const std::string& dir, const Observations& obs, const Workflow
     md << obs.names[c] << " " << fmt(obs.sigma[c]) << (obs.sigmaEstimated[c] ? " (est.)" : "") << "; ";
   md << "...\n\nDecision rule: dBIC = BIC(recalibrated) - BIC(candidate) > " << opt.bicThreshold
      << " (\"very strong\", Kass & Raftery 1995) and a significant gap (z > 3) in some phase.\n";
+  if (opt.modelErrorVertices > 0)
+    md << "\nShells: every fit searches on the coarse shell plus the discretisation correction "
+          "(RMS on " << obs.names[0] << " " << fmt(r.sigmaModel.empty() ? 0.0 : r.sigmaModel[0])
+       << " at the model as given) and ends with " << opt.fineEvaluations << " runs of the "
+       << opt.modelErrorVertices << "-vertex shell itself; every chi2, gap and plot below is the "
+          "fine shell's (src/modelGap/workflow.h).\n";
   bool gnuplot = std::system("command -v gnuplot > /dev/null 2>&1") == 0;
   for (size_t k = 0; k < r.rounds.size(); ++k) {
     const RoundResult& rr = r.rounds[k];

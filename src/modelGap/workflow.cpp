@@ -312,7 +312,7 @@ WorkflowResult runWorkflow(const Observations& obsIn, const CompressionSetup& se
     rr.timeStep = setup.timeStep;
 
     // The model as given (the correction there makes it the fine shell's),
-    // and recalibrated (the correction updated at the fit)
+    // and recalibrated (surrogate search, then the fine shell: correctedFit)
     ModelVariant given = base;
     for (size_t k = 0; k < cal.size(); ++k) cal[k].set(given, calValues[k]);
     Series corrGiven;

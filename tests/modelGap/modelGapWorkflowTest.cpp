@@ -3,7 +3,7 @@
 // the fine shell recovers that modulus and fits the data better than the
 // coarse shell with the correction frozen at the model as given.
 // A 42-vertex model, a 162-vertex "measurement", a 70 ms schedule (about
-// 2 s in all).
+// 5 s of CPU).
 #include <gtest/gtest.h>
 
 #include <cmath>
