@@ -42,7 +42,7 @@ if (pimple.momentumPredictor())
         (
             UEqn
          ==
-            fvc::reconstruct
+            reconstructFaceFlux
             (
                 (fvc::interpolate(fB) & mesh.Sf())
               - fvc::snGrad(p)*mesh.magSf()

@@ -48,9 +48,8 @@ volVectorField fB
 //               (buoyantPimpleFoam's force-balanced form): a spread membrane
 //               force that a pressure jump balances leaves no spurious
 //               velocity through the membrane. tutorials/capsuleShear: D12
-//               7 % above R&P at Ca 0.05 instead of 13 %. Known problem: it
-//               diverges in the first step on the O-grid tube of
-//               tutorials/capsuleDrag (fvc::reconstruct, not understood).
+//               7 % above R&P at Ca 0.05 instead of 13 %. The cell values
+//               come from reconstructFaceFlux.H (not fvc::reconstruct).
 const word bodyForceForm
 (
     pimple.dict().lookupOrDefault<word>("bodyForce", "cellSource")

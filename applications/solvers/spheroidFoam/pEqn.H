@@ -74,7 +74,7 @@ p.relax();
 if (bodyForceFaceFlux)
 {
     U = HbyA
-      + rAtU()*fvc::reconstruct
+      + rAtU()*reconstructFaceFlux
         (
             (tphiB() - phiHbyA + phi)/fvc::interpolate(rAtU())
         );

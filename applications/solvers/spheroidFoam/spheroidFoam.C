@@ -50,6 +50,7 @@ Description
 #include "fvOptions.H"
 #include "checkEntries.H"
 #include "immersedSpheroid.H"
+#include "reconstructFaceFlux.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -1,0 +1,80 @@
+// fvc::reconstruct of a face flux with each cell's tensor inverted alone.
+//
+// Why not fvc::reconstruct: on the O-grid tube of tutorials/capsuleDrag,
+// v1912's fvc::reconstruct returned 3e9 (z) in a cell whose six face values
+// were below 0.5 and whose tensor sum_f Sf Sf/|Sf| is well conditioned
+// (det 7e-33 m^6 for components ~2e-11 m^2), and the run diverged in its
+// first step; inverting each cell's tensor alone gives the expected value.
+// Which step of v1912's field inv() goes wrong is not pinned down (its
+// inv(tensorField) treats a mesh as 2-D from the first cell's tensor). 2-D
+// meshes keep fvc::reconstruct (their tensor is singular by construction).
+//
+//     U_c = [sum_f Sf Sf/|Sf|]^-1 . sum_f (Sf/|Sf|) phi_f
+
+inline Foam::tmp<Foam::volVectorField> reconstructFaceFlux
+(
+    const Foam::surfaceScalarField& ssf
+)
+{
+    using namespace Foam;
+
+    const fvMesh& mesh = ssf.mesh();
+    if (mesh.nSolutionD() < 3)
+    {
+        return fvc::reconstruct(ssf);
+    }
+
+    symmTensorField T(mesh.nCells(), Zero);
+    vectorField b(mesh.nCells(), Zero);
+
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    const vectorField& Sf = mesh.Sf();
+    const scalarField& magSf = mesh.magSf();
+    forAll(own, facei)
+    {
+        const symmTensor t(sqr(Sf[facei])/magSf[facei]);
+        const vector v(Sf[facei]/magSf[facei]*ssf[facei]);
+        T[own[facei]] += t;
+        T[nei[facei]] += t;
+        b[own[facei]] += v;
+        b[nei[facei]] += v;
+    }
+    forAll(mesh.boundary(), patchi)
+    {
+        const fvPatch& p = mesh.boundary()[patchi];
+        const labelUList& faceCells = p.faceCells();
+        const vectorField& pSf = p.Sf();
+        const scalarField& pMagSf = p.magSf();
+        const fvsPatchScalarField& pssf = ssf.boundaryField()[patchi];
+        forAll(faceCells, i)
+        {
+            T[faceCells[i]] += sqr(pSf[i])/pMagSf[i];
+            b[faceCells[i]] += pSf[i]/pMagSf[i]*pssf[i];
+        }
+    }
+
+    tmp<volVectorField> tU
+    (
+        new volVectorField
+        (
+            IOobject
+            (
+                "reconstruct(" + ssf.name() + ')',
+                mesh.time().timeName(),
+                mesh
+            ),
+            mesh,
+            dimensioned<vector>(ssf.dimensions()/dimArea, Zero),
+            extrapolatedCalculatedFvPatchField<vector>::typeName
+        )
+    );
+    vectorField& U = tU.ref().primitiveFieldRef();
+    forAll(U, celli)
+    {
+        U[celli] = inv(T[celli]) & b[celli];
+    }
+    tU.ref().correctBoundaryConditions();
+
+    return tU;
+}
