@@ -9,10 +9,11 @@
 #  2. held capsule (load tether): held in place (centroid within 0.1 h of
 #     the anchor); its drag is PRINTED beside Haberman & Sayre's
 #     6 pi mu a V0 K(lambda), K(0.3) = 2.2305, not asserted: the coarse -test
-#     size is about +40 % (the 4h-wide kernel makes the held capsule look
-#     larger) and the benchmark's 5 % is the tutorial's fine run, not yet
-#     achieved (see the tutorial's README); a bound fitted to the measured
-#     error would be a widened tolerance.
+#     size is +42 % (the 4h-wide kernel makes the held capsule look larger)
+#     and the benchmark's 5 % is met by the tutorial's full ./Allrun, three
+#     resolutions extrapolated to h -> 0 (+2.7 %; ~25 min of CPU, see the
+#     tutorial's README); a bound fitted to the measured error would be a
+#     widened tolerance.
 # Both results are printed before any assertion, so a failure shows both.
 . "$(dirname "$0")/caseTestFunctions"
 
