@@ -28,6 +28,7 @@
 #include "counterRng.h"
 #include "membraneGeometry.h"
 #include "membraneViscosity.h"
+#include "simdPack.h"
 #include "wlcPowSpring.h"
 
 namespace dpd {
@@ -52,84 +53,159 @@ struct MembraneEdgeEnergies {
 };
 
 namespace detail {
+// Everything the edge pass reads, set up once per call.
+struct EdgePassData {
+  const MembraneEdge* edges;
+  double kBTOverP, m, powEnergyFactor, kb, gT, gC, gc0, gs0;
+  const double* c0;  // per hinge cos/sin theta0 (PerHinge), else null
+  const double* s0;
+  const double* x;
+  const double* v;
+  const double* n;     // triangle normals
+  const double* invN;  // 1 / |normal|
+  double* f;
+};
+
+// l^-m (wlcPowSpring.h's invPowM) in lanes.
+template <int M, class T>
+inline T invPowMLanes(T invL, T l, double m) {
+  if constexpr (M == 0) {
+    return simd::Pack<T>::map(l, [m](double a) { return std::pow(a, -m); });
+  } else {
+    T r = invL;
+    for (int k = 1; k < M; ++k) r = r * invL;
+    return r;
+  }
+}
+
+// Edges k .. k + W - 1 (W = Pack<T>::W lanes, one edge each): their forces
+// added to f and their energies to eSpring and eBend, lane 0 first, then
+// lane 1: the scalar order, so every sum is bitwise the one-by-one sum.
+// (Forced inline: as a call, its constants and pointers were reloaded per pair.)
+template <class T, int M, bool PerHinge>
+DPDCORE_ALWAYS_INLINE void membraneEdgeBlock(const EdgePassData& c, const MembraneNoise& noise, int k,
+                              double& eSpring, double& eBend) {
+  using P = simd::Pack<T>;
+  using V = simd::V3<T>;
+  constexpr int W = P::W;
+  int vi[W], vj[W], v0[W], v3[W], t1[W], t2[W];
+  for (int l = 0; l < W; ++l) {
+    const MembraneEdge& ed = c.edges[k + l];
+    vi[l] = ed.i, vj[l] = ed.j, v0[l] = ed.w0, v3[l] = ed.w3, t1[l] = ed.t1, t2[l] = ed.t2;
+  }
+  const T lmax = P::gather([&](int l) { return c.edges[k + l].lmax; });
+  const T invLmax = P::gather([&](int l) { return c.edges[k + l].invLmax; });
+  const T kp = P::gather([&](int l) { return c.edges[k + l].kp; });
+  const T one = P::splat(1.0), quarter = P::splat(0.25);
+
+  const V xi = simd::gather3<T>(c.x, vi), xj = simd::gather3<T>(c.x, vj);
+  const V d = xj - xi;
+  const T esq = simd::dot(d, d);
+  const T l = simd::sqrt(esq);
+  if (!P::allLess(l, lmax)) {
+    for (int q = 0; q < W; ++q) {
+      const MembraneEdge& ed = c.edges[k + q];
+      const double lq = P::lane(l, q);
+      if (!(lq < ed.lmax))
+        throwSpringPastLmax(k + q, WlcPowSpring{ed.i, ed.j, ed.lmax, ed.invLmax, ed.kp}, lq);
+    }
+  }
+  // Spring (wlcPowSpring.h): one division gives 1/l and 1/(1 - x).
+  const T xr = l * invLmax;
+  const T omx = one - xr;
+  const T q = one / (l * omx);
+  const T invL = omx * q;
+  const T invOmx = l * q;
+  const T fPow = kp * invPowMLanes<M>(invL, l, c.m);
+  const T kBTOverP = P::splat(c.kBTOverP);
+  const T dUdl = kBTOverP * (quarter * invOmx * invOmx - quarter + xr) - fPow;
+  const T eWlc = P::splat(0.25 * c.kBTOverP) * lmax * xr * xr *
+                 (P::splat(3.0) - P::splat(2.0) * xr) * invOmx;
+  // U_POW, subtracted for m = 1 (-kp ln l), added otherwise
+  const T ePow = (M == 1) ? kp * P::map(l, [](double a) { return std::log(a); })
+                          : fPow * l * P::splat(c.powEnergyFactor);
+  V fi = (dUdl * invL) * d;  // on i; minus on j
+
+  // Viscosity (membraneViscosity.h): e_ij = (x_i - x_j) / l.
+  const V e = (-invL) * d;
+  const V vij = simd::gather3<T>(c.v, vi) - simd::gather3<T>(c.v, vj);
+  std::uint64_t b0[W], b1[W], b2[W];
+  for (int q = 0; q < W; ++q) noise.bits(vi[q], vj[q], b0[q], b1[q], b2[q]);
+  fi = fi - P::splat(c.gT) * vij - (P::splat(c.gC) * simd::dot(vij, e)) * e +
+       noise.forceFromBits<T>(b0, b1, b2, e);
+
+  // Bending (bendingForce.h) with v1 = i, v2 = j, edge vector d.
+  const T c0 = PerHinge ? P::gather([&](int q) { return c.c0[k + q]; }) : P::splat(c.gc0);
+  const T s0 = PerHinge ? P::gather([&](int q) { return c.s0[k + q]; }) : P::splat(c.gs0);
+  const V x0 = simd::gather3<T>(c.x, v0), x3 = simd::gather3<T>(c.x, v3);
+  const V n1 = simd::gather3<T>(c.n, t1), n2 = simd::gather3<T>(c.n, t2);
+  const T i1 = simd::gather1<T>(c.invN, t1), i2 = simd::gather1<T>(c.invN, t2);
+  const T invEsq = invL * invL;
+  const T i12 = i1 * i2;
+  const T cosT = simd::dot(n1, n2) * i12;
+  const T sinT = simd::dot(simd::cross(n1, n2), d) * i12 * invL;
+  const T sinD = sinT * c0 - cosT * s0;
+  const T cosD = cosT * c0 + sinT * s0;
+  const T eHinge = one - cosD;
+  const T coef = P::splat(c.kb) * sinD * l;
+  const V f0 = (coef * i1 * i1) * n1;
+  const V f3 = (coef * i2 * i2) * n2;
+  const T t0 = simd::dot(x0 - xi, d) * invEsq;
+  const T t3 = simd::dot(x3 - xi, d) * invEsq;
+  const V f2 = t0 * f0 + t3 * f3;
+  const V fI = fi + (f2 - f0 - f3), fJ = fi + f2;
+  for (int q = 0; q < W; ++q) {
+    eSpring += P::lane(eWlc, q);
+    if constexpr (M == 1) {
+      eSpring -= P::lane(ePow, q);
+    } else {
+      eSpring += P::lane(ePow, q);
+    }
+    eBend += P::lane(eHinge, q);
+    simd::addLane(c.f, v0[q], f0, q);
+    simd::addLane(c.f, v3[q], f3, q);
+    simd::addLane(c.f, vi[q], fI, q);
+    simd::subLane(c.f, vj[q], fJ, q);
+  }
+}
+
+// The pass: pairs of edges in two lanes where SSE2 is there, the rest
+// one by one; the same forces either way (simdPack.h), bitwise.
 template <int M, bool PerHinge>
 MembraneEdgeEnergies membraneEdgeKernel(const std::vector<MembraneEdge>& edges,
                                         const WlcPowSprings& s, const BendingParams& bp,
                                         const TriangleGeometry& geo,
                                         const MembraneViscosityParams& visc, double dt,
                                         std::uint64_t seed, std::uint64_t step, const Points& x,
-                                        const Points& v, Points& f) {
-  using namespace kmath;
-  const double kBTOverP = s.kBTOverP, m = s.m;
-  const double powEnergyFactor = (M == 1) ? 0.0 : 1.0 / (m - 1.0);
-  const double kb = bp.kb;
-  const double gc0 = std::cos(bp.theta0), gs0 = std::sin(bp.theta0);
-  const double* pc0 = bp.cos0.data();
-  const double* ps0 = bp.sin0.data();
+                                        const Points& v, Points& f, bool lanes = true) {
+  const EdgePassData c{edges.data(),
+                       s.kBTOverP,
+                       s.m,
+                       (M == 1) ? 0.0 : 1.0 / (s.m - 1.0),
+                       bp.kb,
+                       visc.gammaT,
+                       visc.gammaC,
+                       std::cos(bp.theta0),
+                       std::sin(bp.theta0),
+                       PerHinge ? bp.cos0.data() : nullptr,
+                       PerHinge ? bp.sin0.data() : nullptr,
+                       x.data(),
+                       v.data(),
+                       geo.normal.data(),
+                       geo.invNormLength.data(),
+                       f.data()};
   const MembraneNoise noise(visc, dt, seed, step);
-  const double gT = visc.gammaT, gC = visc.gammaC;
-  const double* __restrict xp = x.data();
-  const double* __restrict vp = v.data();
-  const double* __restrict np = geo.normal.data();
-  const double* __restrict ip = geo.invNormLength.data();
-  double* __restrict fp = f.data();
-  double eSpring = 0.0, eBend = 0.0;
   const int ne = static_cast<int>(edges.size());
-  for (int k = 0; k < ne; ++k) {
-    const MembraneEdge& ed = edges[k];
-    const V3 xi = load(xp, ed.i), xj = load(xp, ed.j);
-    const V3 d = xj - xi;
-    const double esq = dot(d, d);
-    const double l = std::sqrt(esq);
-    if (!(l < ed.lmax)) {
-      const WlcPowSpring sp{ed.i, ed.j, ed.lmax, ed.invLmax, ed.kp};
-      throwSpringPastLmax(k, sp, l);  // also catches NaN
-    }
-    // Spring (wlcPowSpring.h): one division gives 1/l and 1/(1 - x).
-    const double xr = l * ed.invLmax;
-    const double omx = 1.0 - xr;
-    const double q = 1.0 / (l * omx);
-    const double invL = omx * q;
-    const double invOmx = l * q;
-    const double fPow = ed.kp * invPowM<M>(invL, l, m);
-    const double dUdl = kBTOverP * (0.25 * invOmx * invOmx - 0.25 + xr) - fPow;
-    eSpring += 0.25 * kBTOverP * ed.lmax * xr * xr * (3.0 - 2.0 * xr) * invOmx;
-    if constexpr (M == 1) {
-      eSpring -= ed.kp * std::log(l);
-    } else {
-      eSpring += fPow * l * powEnergyFactor;
-    }
-    V3 fi = (dUdl * invL) * d;  // on i; minus on j
-
-    // Viscosity (membraneViscosity.h): e_ij = (x_i - x_j) / l.
-    const V3 e = (-invL) * d;
-    const V3 vij = load(vp, ed.i) - load(vp, ed.j);
-    fi = fi - gT * vij - (gC * dot(vij, e)) * e + noise.force(ed.i, ed.j, e);
-
-    // Bending (bendingForce.h) with v1 = i, v2 = j, edge vector d.
-    const double c0 = PerHinge ? pc0[k] : gc0, s0 = PerHinge ? ps0[k] : gs0;
-    const V3 x0 = load(xp, ed.w0), x3 = load(xp, ed.w3);
-    const V3 n1 = load(np, ed.t1), n2 = load(np, ed.t2);
-    const double i1 = ip[ed.t1], i2 = ip[ed.t2];
-    const double invEsq = invL * invL;
-    const double i12 = i1 * i2;
-    const double cosT = dot(n1, n2) * i12;
-    const double sinT = dot(cross(n1, n2), d) * i12 * invL;
-    const double sinD = sinT * c0 - cosT * s0;
-    const double cosD = cosT * c0 + sinT * s0;
-    eBend += 1.0 - cosD;
-    const double coef = kb * sinD * l;
-    const V3 f0 = (coef * i1 * i1) * n1;
-    const V3 f3 = (coef * i2 * i2) * n2;
-    const double t0 = dot(x0 - xi, d) * invEsq;
-    const double t3 = dot(x3 - xi, d) * invEsq;
-    const V3 f2 = t0 * f0 + t3 * f3;
-    add(fp, ed.w0, f0);
-    add(fp, ed.w3, f3);
-    add(fp, ed.i, fi + (f2 - f0 - f3));
-    sub(fp, ed.j, fi + f2);
-  }
-  return {eSpring, kb * eBend};
+  int k = 0;
+  double eSpring = 0.0, eBend = 0.0;
+#if DPDCORE_HAVE_D2
+  if (lanes)
+    for (; k + 1 < ne; k += 2)
+      membraneEdgeBlock<simd::D2, M, PerHinge>(c, noise, k, eSpring, eBend);
+#endif
+  (void)lanes;
+  for (; k < ne; ++k) membraneEdgeBlock<double, M, PerHinge>(c, noise, k, eSpring, eBend);
+  return {eSpring, bp.kb * eBend};
 }
 
 template <bool PerHinge>
@@ -138,12 +214,13 @@ MembraneEdgeEnergies membraneEdgeDispatch(const std::vector<MembraneEdge>& edges
                                           const TriangleGeometry& geo,
                                           const MembraneViscosityParams& visc, double dt,
                                           std::uint64_t seed, std::uint64_t step,
-                                          const Points& x, const Points& v, Points& f) {
-  if (s.m == 1.0) return membraneEdgeKernel<1, PerHinge>(edges, s, bp, geo, visc, dt, seed, step, x, v, f);
-  if (s.m == 2.0) return membraneEdgeKernel<2, PerHinge>(edges, s, bp, geo, visc, dt, seed, step, x, v, f);
-  if (s.m == 3.0) return membraneEdgeKernel<3, PerHinge>(edges, s, bp, geo, visc, dt, seed, step, x, v, f);
-  if (s.m == 4.0) return membraneEdgeKernel<4, PerHinge>(edges, s, bp, geo, visc, dt, seed, step, x, v, f);
-  return membraneEdgeKernel<0, PerHinge>(edges, s, bp, geo, visc, dt, seed, step, x, v, f);
+                                          const Points& x, const Points& v, Points& f,
+                                          bool lanes) {
+  if (s.m == 1.0) return membraneEdgeKernel<1, PerHinge>(edges, s, bp, geo, visc, dt, seed, step, x, v, f, lanes);
+  if (s.m == 2.0) return membraneEdgeKernel<2, PerHinge>(edges, s, bp, geo, visc, dt, seed, step, x, v, f, lanes);
+  if (s.m == 3.0) return membraneEdgeKernel<3, PerHinge>(edges, s, bp, geo, visc, dt, seed, step, x, v, f, lanes);
+  if (s.m == 4.0) return membraneEdgeKernel<4, PerHinge>(edges, s, bp, geo, visc, dt, seed, step, x, v, f, lanes);
+  return membraneEdgeKernel<0, PerHinge>(edges, s, bp, geo, visc, dt, seed, step, x, v, f, lanes);
 }
 }  // namespace detail
 
@@ -151,15 +228,20 @@ MembraneEdgeEnergies membraneEdgeDispatch(const std::vector<MembraneEdge>& edges
 // are the shell) and returns the spring and bending energies. geo: the
 // geometry pass at x. visc must use uniform noise (gaussianNoise = false)
 // and have been validated; dt > 0. bp has no per-hinge angles or one per edge.
+// lanes = false takes one edge at a time (the reference for the two-lane
+// pass in tests: the same numbers, bitwise).
 inline MembraneEdgeEnergies membraneEdgeForces(const std::vector<MembraneEdge>& edges,
                                                const WlcPowSprings& s, const BendingParams& bp,
                                                const TriangleGeometry& geo,
                                                const MembraneViscosityParams& visc, double dt,
                                                std::uint64_t seed, std::uint64_t step,
-                                               const Points& x, const Points& v, Points& f) {
+                                               const Points& x, const Points& v, Points& f,
+                                               bool lanes = true) {
   if (bp.cos0.empty())
-    return detail::membraneEdgeDispatch<false>(edges, s, bp, geo, visc, dt, seed, step, x, v, f);
-  return detail::membraneEdgeDispatch<true>(edges, s, bp, geo, visc, dt, seed, step, x, v, f);
+    return detail::membraneEdgeDispatch<false>(edges, s, bp, geo, visc, dt, seed, step, x, v, f,
+                                               lanes);
+  return detail::membraneEdgeDispatch<true>(edges, s, bp, geo, visc, dt, seed, step, x, v, f,
+                                            lanes);
 }
 
 }  // namespace dpd

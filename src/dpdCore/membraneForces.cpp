@@ -3,6 +3,8 @@
 // per-term headers.
 #include "membraneForces.h"
 
+#include "simdPack.h"
+
 #include <cmath>
 #include <string>
 #include <type_traits>
@@ -132,13 +134,101 @@ MembraneForceSet::MembraneForceSet(std::vector<Triangle> tri, const MeshTopology
          " reference areas for " + std::to_string(tri_.size()) + " triangles");
 }
 
+namespace {
+// The triangle passes in lanes of triangles (simdPack.h: two per step with
+// SSE2, the same numbers bitwise as one by one; sums taken in triangle
+// order). Lane helpers for the vertices of triangles k .. k + W - 1:
+template <class T>
+struct TriangleLanes {
+  int a[simd::Pack<T>::W], b[simd::Pack<T>::W], c[simd::Pack<T>::W];
+  TriangleLanes(const Triangle* tri, int k) {
+    for (int l = 0; l < simd::Pack<T>::W; ++l)
+      a[l] = tri[k + l][0], b[l] = tri[k + l][1], c[l] = tri[k + l][2];
+  }
+};
+
+// computeTriangleGeometry (membraneGeometry.h) and enclosedVolume
+// (volumeConstraint.h) in one pass: the same operations in the same order.
+template <class T>
+DPDCORE_ALWAYS_INLINE void geometryBlock(const Triangle* tri, int k, const double* xp,
+                                         const simd::V3<T>& o, TriangleGeometry& geo,
+                                         double& total, double& volume) {
+  using P = simd::Pack<T>;
+  const TriangleLanes<T> t(tri, k);
+  const simd::V3<T> xa = simd::gather3<T>(xp, t.a);
+  const simd::V3<T> n =
+      simd::cross(simd::gather3<T>(xp, t.b) - xa, simd::gather3<T>(xp, t.c) - xa);
+  const T len = simd::sqrt(simd::dot(n, n));
+  const T area = P::splat(0.5) * len, inv = P::splat(1.0) / len;
+  const T dv = simd::dot(xa - o, n);
+  double* np = geo.normal.data();
+  for (int l = 0; l < P::W; ++l) {
+    np[3 * (k + l)] = P::lane(n.x, l);
+    np[3 * (k + l) + 1] = P::lane(n.y, l);
+    np[3 * (k + l) + 2] = P::lane(n.z, l);
+    geo.area[k + l] = P::lane(area, l);
+    geo.invNormLength[k + l] = P::lane(inv, l);
+    total += P::lane(len, l);
+    volume += P::lane(dv, l);
+  }
+}
+}  // namespace
+
 void MembraneForceSet::measure(const Points& x, double& totalArea, double& volume) {
-  computeTriangleGeometry(tri_, x, geo_);
+  const int nt = static_cast<int>(tri_.size());
+  double total = 0.0, v = 0.0;
+  if (nt > 0) {
+    const double* xp = x.data();
+    const Triangle* tri = tri_.data();
+    const int o = tri[0][0];
+    int k = 0;
+#if DPDCORE_HAVE_D2
+    using P2 = simd::Pack<simd::D2>;
+    const simd::V3<simd::D2> o2{P2::splat(xp[3 * o]), P2::splat(xp[3 * o + 1]),
+                                P2::splat(xp[3 * o + 2])};
+    for (; k + 1 < nt; k += 2) geometryBlock<simd::D2>(tri, k, xp, o2, geo_, total, v);
+#endif
+    const simd::V3<double> o1{xp[3 * o], xp[3 * o + 1], xp[3 * o + 2]};
+    for (; k < nt; ++k) geometryBlock<double>(tri, k, xp, o1, geo_, total, v);
+  }
+  geo_.totalArea = 0.5 * total;
   totalArea = geo_.totalArea;
-  volume = enclosedVolume(tri_, x, geo_);
+  volume = v / 6.0;
 }
 
 namespace {
+// Area (eq. 13) and volume (eq. 14) forces of triangles k .. k + W - 1.
+template <class T>
+DPDCORE_ALWAYS_INLINE void areaVolumeBlock(const Triangle* tri, int k, const double* xp,
+                                           const TriangleGeometry& geo, const AreaConstraint& p,
+                                           double cGlobal, double cVolume, double* fp,
+                                           double& local) {
+  using P = simd::Pack<T>;
+  using V = simd::V3<T>;
+  const TriangleLanes<T> t(tri, k);
+  const T dAk = P::gather([&](int l) { return geo.area[k + l]; }) -
+                P::gather([&](int l) { return p.A0[k + l]; });
+  const T cLocal = P::splat(p.kd) * dAk * P::gather([&](int l) { return p.invA0[k + l]; });
+  const T eLocal = cLocal * dAk;
+  int idx[P::W];
+  for (int l = 0; l < P::W; ++l) idx[l] = k + l;
+  const V nk = simd::gather3<T>(geo.normal.data(), idx);
+  const V n = (P::splat(-0.5) * (P::splat(cGlobal) + cLocal) *
+               P::gather([&](int l) { return geo.invNormLength[k + l]; })) *
+              nk;
+  const V fv = P::splat(cVolume) * nk;
+  const V xa = simd::gather3<T>(xp, t.a), xb = simd::gather3<T>(xp, t.b),
+          xc = simd::gather3<T>(xp, t.c);
+  const V fa = simd::cross(n, xc - xb), fb = simd::cross(n, xa - xc);
+  const V fA = fa + fv, fB = fb + fv, fC = fv - (fa + fb);
+  for (int l = 0; l < P::W; ++l) {
+    local += P::lane(eLocal, l);
+    simd::addLane(fp, t.a[l], fA, l);
+    simd::addLane(fp, t.b[l], fB, l);
+    simd::addLane(fp, t.c[l], fC, l);
+  }
+}
+
 // Area (eq. 13) and volume (eq. 14) forces in one pass over the triangles:
 // the same forces as areaConstraintForces + volumeConstraintForces (the
 // MembraneForceSet test checks that), with one read-modify-write of each
@@ -146,36 +236,22 @@ namespace {
 AreaEnergy areaAndVolumeForces(const AreaConstraint& p, const VolumeConstraint& v,
                                const std::vector<Triangle>& tri, const Points& x,
                                const TriangleGeometry& geo, double volume, Points& f) {
-  using namespace kmath;
   AreaEnergy en;
   const double dA = geo.totalArea - p.A0tot;
   const double cGlobal = p.ka * dA / p.A0tot;
   en.global = 0.5 * p.ka * dA * dA / p.A0tot;
   const double cVolume = -v.kv * (volume - v.V0tot) / (6.0 * v.V0tot);
-  const double kd = p.kd;
   const double* xp = x.data();
-  const double* np = geo.normal.data();
-  const double* ap = geo.area.data();
-  const double* ip = geo.invNormLength.data();
-  const double* a0 = p.A0.data();
-  const double* ia0 = p.invA0.data();
   double* fp = f.data();
   double local = 0.0;
   const int nt = static_cast<int>(tri.size());
-  for (int k = 0; k < nt; ++k) {
-    const Triangle& t = tri[k];
-    const double dAk = ap[k] - a0[k];
-    const double cLocal = kd * dAk * ia0[k];
-    local += cLocal * dAk;
-    const V3 nk = load(np, k);
-    const V3 n = (-0.5 * (cGlobal + cLocal) * ip[k]) * nk;
-    const V3 fv = cVolume * nk;
-    const V3 xa = load(xp, t[0]), xb = load(xp, t[1]), xc = load(xp, t[2]);
-    const V3 fa = cross(n, xc - xb), fb = cross(n, xa - xc);
-    add(fp, t[0], fa + fv);
-    add(fp, t[1], fb + fv);
-    add(fp, t[2], fv - (fa + fb));
-  }
+  int k = 0;
+#if DPDCORE_HAVE_D2
+  for (; k + 1 < nt; k += 2)
+    areaVolumeBlock<simd::D2>(tri.data(), k, xp, geo, p, cGlobal, cVolume, fp, local);
+#endif
+  for (; k < nt; ++k)
+    areaVolumeBlock<double>(tri.data(), k, xp, geo, p, cGlobal, cVolume, fp, local);
   en.local = 0.5 * local;
   return en;
 }

@@ -55,6 +55,7 @@
 
 #include "counterRng.h"
 #include "membraneGeometry.h"
+#include "simdPack.h"
 #include "triMesh.h"
 #include "types.h"
 
@@ -118,24 +119,44 @@ class MembraneNoise {
   }
 
   kmath::V3 force(int i, int j, kmath::V3 e) const {
-    const std::uint64_t b0 = rng_.bits(i, j);
-    const std::uint64_t b1 = splitMix64(b0 + 2 * CounterRng::golden);
-    const std::uint64_t b2 = splitMix64(b0 + 3 * CounterRng::golden);
-    auto u = [](std::uint64_t b, int half) {
-      return CounterRng::toUniformUnit32(static_cast<std::uint32_t>(b >> (32 * half)));
-    };
-    constexpr double sqrtHalf = 0.70710678118654752;
+    std::uint64_t b0, b1, b2;
+    bits(i, j, b0, b1, b2);
+    const simd::V3<double> f = forceFromBits<double>(&b0, &b1, &b2, {e.x, e.y, e.z});
+    return {f.x, f.y, f.z};
+  }
+
+  // The three hashes of edge (i, j) (symmetric in i, j).
+  void bits(int i, int j, std::uint64_t& b0, std::uint64_t& b1, std::uint64_t& b2) const {
+    b0 = rng_.bits(i, j);
+    b1 = splitMix64(b0 + 2 * CounterRng::golden);
+    b2 = splitMix64(b0 + 3 * CounterRng::golden);
+  }
+
+  // F^R from the hashes of one edge per lane (b0[l], b1[l], b2[l]: lane l,
+  // simdPack.h), the same operations in every lane as force().
+  template <class T>
+  simd::V3<T> forceFromBits(const std::uint64_t* b0, const std::uint64_t* b1,
+                            const std::uint64_t* b2, simd::V3<T> e) const {
+    using P = simd::Pack<T>;
+    // u = CounterRng::toUniformUnit32 of each 32-bit half: uniform, variance 1
+    const T unit = P::splat(1.7320508075688772 * 0x1.0p-31);
+    const T sqrtHalf = P::splat(0.70710678118654752);
+    T h[6];
+    P::int32Halves(b0, h[0], h[1]);
+    P::int32Halves(b1, h[2], h[3]);
+    P::int32Halves(b2, h[4], h[5]);
     // S = sym(dW): diagonal s00, s11, s22; off-diagonal s01, s02, s12.
-    const double s00 = u(b0, 0), s11 = u(b0, 1), s22 = u(b1, 0);
-    const double s01 = sqrtHalf * u(b1, 1), s02 = sqrtHalf * u(b2, 0),
-                 s12 = sqrtHalf * u(b2, 1);
-    const double tr = s00 + s11 + s22;
-    const double t3 = tr / 3.0;
+    const T s00 = h[0] * unit, s11 = h[1] * unit, s22 = h[2] * unit;
+    const T s01 = sqrtHalf * (h[3] * unit), s02 = sqrtHalf * (h[4] * unit),
+            s12 = sqrtHalf * (h[5] * unit);
+    const T tr = s00 + s11 + s22;
+    const T t3 = tr / P::splat(3.0);
     // aS (S - tr/3 I) e + aT tr e
-    const double c = aT_ * tr;
-    return {aS_ * ((s00 - t3) * e.x + s01 * e.y + s02 * e.z) + c * e.x,
-            aS_ * (s01 * e.x + (s11 - t3) * e.y + s12 * e.z) + c * e.y,
-            aS_ * (s02 * e.x + s12 * e.y + (s22 - t3) * e.z) + c * e.z};
+    const T aS = P::splat(aS_);
+    const T c = P::splat(aT_) * tr;
+    return {aS * ((s00 - t3) * e.x + s01 * e.y + s02 * e.z) + c * e.x,
+            aS * (s01 * e.x + (s11 - t3) * e.y + s12 * e.z) + c * e.y,
+            aS * (s02 * e.x + s12 * e.y + (s22 - t3) * e.z) + c * e.z};
   }
 
  private:

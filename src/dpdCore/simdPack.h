@@ -1,0 +1,141 @@
+// Lanes of doubles for kernels written once for one edge (T = double) or
+// for two edges side by side (T = simd::D2, SSE2: every x86-64 CPU).
+//
+// A kernel body written with T, the operators below and Pack<T> computes,
+// in each lane, exactly the IEEE operations of the scalar body in the same
+// order (SSE2 add/sub/mul/div/sqrt are correctly rounded like their scalar
+// forms, and x86-64-v2 has no FMA to contract into): the two
+// instantiations give bitwise the same numbers (membraneEdgeForcesTest.cpp
+// checks that on the fused edge pass). Loads and stores stay per lane
+// (gathers/scatters of vertex data), so a lane pair that shares a vertex
+// is summed in the scalar order if the caller scatters lane 0, then lane 1.
+//
+// Sums over edges or triangles (energies, total area) are taken lane by
+// lane in the scalar order too, so they are bitwise the scalar sums.
+//
+// Pack<T>: W (lanes), splat(a), gather(f) (lane l = f(l)), lane(v, l),
+// allLess(a, b), map(v, f) (a scalar function per lane), int32Halves(b, lo,
+// hi) (the signed low/high 32-bit halves of one 64-bit word per lane).
+#ifndef DPDCORE_SIMDPACK_H
+#define DPDCORE_SIMDPACK_H
+
+#include <cmath>
+#include <cstdint>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#define DPDCORE_HAVE_D2 1
+#endif
+
+// For kernel bodies called from their loop (GCC and Clang; else plain inline).
+#if defined(__GNUC__)
+#define DPDCORE_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define DPDCORE_ALWAYS_INLINE inline
+#endif
+
+namespace dpd {
+namespace simd {
+
+template <class T>
+struct Pack;
+
+template <>
+struct Pack<double> {
+  static constexpr int W = 1;
+  static double splat(double a) { return a; }
+  template <class F>
+  static double gather(F&& f) { return f(0); }
+  static double lane(double a, int) { return a; }
+  static bool allLess(double a, double b) { return a < b; }
+  template <class F>
+  static double map(double a, F&& f) { return f(a); }
+  static void int32Halves(const std::uint64_t* b, double& lo, double& hi) {
+    lo = static_cast<double>(static_cast<std::int32_t>(static_cast<std::uint32_t>(b[0])));
+    hi = static_cast<double>(static_cast<std::int32_t>(static_cast<std::uint32_t>(b[0] >> 32)));
+  }
+};
+inline double sqrt(double a) { return std::sqrt(a); }
+
+#if DPDCORE_HAVE_D2
+struct D2 {
+  __m128d v;
+};
+inline D2 operator+(D2 a, D2 b) { return {_mm_add_pd(a.v, b.v)}; }
+inline D2 operator-(D2 a, D2 b) { return {_mm_sub_pd(a.v, b.v)}; }
+inline D2 operator*(D2 a, D2 b) { return {_mm_mul_pd(a.v, b.v)}; }
+inline D2 operator/(D2 a, D2 b) { return {_mm_div_pd(a.v, b.v)}; }
+inline D2 operator-(D2 a) { return {_mm_xor_pd(a.v, _mm_set1_pd(-0.0))}; }  // exact -a
+inline D2 sqrt(D2 a) { return {_mm_sqrt_pd(a.v)}; }
+
+template <>
+struct Pack<D2> {
+  static constexpr int W = 2;
+  static D2 splat(double a) { return {_mm_set1_pd(a)}; }
+  template <class F>
+  static D2 gather(F&& f) { return {_mm_set_pd(f(1), f(0))}; }
+  static double lane(D2 a, int l) {
+    return l == 0 ? _mm_cvtsd_f64(a.v) : _mm_cvtsd_f64(_mm_unpackhi_pd(a.v, a.v));
+  }
+  static bool allLess(D2 a, D2 b) { return _mm_movemask_pd(_mm_cmplt_pd(a.v, b.v)) == 3; }
+  template <class F>
+  static D2 map(D2 a, F&& f) { return {_mm_set_pd(f(lane(a, 1)), f(lane(a, 0)))}; }
+  static void int32Halves(const std::uint64_t* b, D2& lo, D2& hi) {
+    // 32-bit elements [b0 lo, b0 hi, b1 lo, b1 hi] -> [b0 lo, b1 lo, b0 hi, b1 hi]
+    const __m128i w = _mm_shuffle_epi32(
+        _mm_set_epi64x(static_cast<long long>(b[1]), static_cast<long long>(b[0])),
+        _MM_SHUFFLE(3, 1, 2, 0));
+    lo.v = _mm_cvtepi32_pd(w);
+    hi.v = _mm_cvtepi32_pd(_mm_srli_si128(w, 8));
+  }
+};
+#endif
+
+// 3-vectors of lanes, the same operations in the same order as kmath::V3
+// (membraneGeometry.h).
+template <class T>
+struct V3 {
+  T x, y, z;
+};
+template <class T>
+inline V3<T> operator+(V3<T> a, V3<T> b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+template <class T>
+inline V3<T> operator-(V3<T> a, V3<T> b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+template <class T>
+inline V3<T> operator*(T s, V3<T> a) { return {s * a.x, s * a.y, s * a.z}; }
+template <class T>
+inline T dot(V3<T> a, V3<T> b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+template <class T>
+inline V3<T> cross(V3<T> a, V3<T> b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+// Column idx[l] of a 3 x N column-major array in lane l.
+template <class T>
+inline V3<T> gather3(const double* p, const int* idx) {
+  return {Pack<T>::gather([&](int l) { return p[3 * idx[l]]; }),
+          Pack<T>::gather([&](int l) { return p[3 * idx[l] + 1]; }),
+          Pack<T>::gather([&](int l) { return p[3 * idx[l] + 2]; })};
+}
+template <class T>
+inline T gather1(const double* p, const int* idx) {
+  return Pack<T>::gather([&](int l) { return p[idx[l]]; });
+}
+// Lane l of a into column i of p: += (sign > 0) or -= (sign < 0).
+template <class T>
+inline void addLane(double* p, int i, V3<T> a, int l) {
+  p[3 * i] += Pack<T>::lane(a.x, l);
+  p[3 * i + 1] += Pack<T>::lane(a.y, l);
+  p[3 * i + 2] += Pack<T>::lane(a.z, l);
+}
+template <class T>
+inline void subLane(double* p, int i, V3<T> a, int l) {
+  p[3 * i] -= Pack<T>::lane(a.x, l);
+  p[3 * i + 1] -= Pack<T>::lane(a.y, l);
+  p[3 * i + 2] -= Pack<T>::lane(a.z, l);
+}
+
+}  // namespace simd
+}  // namespace dpd
+
+#endif
