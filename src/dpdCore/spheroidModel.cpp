@@ -1,6 +1,7 @@
 #include "spheroidModel.h"
 
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 #include "bendingForce.h"
@@ -282,8 +283,26 @@ void SpheroidModel::step() {
   checkFinite();
 }
 
+namespace {
+// True if every entry is finite (neither NaN nor infinite): its exponent
+// bits are not all ones. An integer OR-reduction that the compiler
+// vectorises (Eigen's allFinite() was 2 % of a shell step, callgrind).
+bool allFinite(const Points& a) {
+  constexpr std::uint64_t expMask = 0x7ff0000000000000ULL;
+  const double* p = a.data();
+  const long n = static_cast<long>(a.size());
+  std::uint64_t bad = 0;
+  for (long k = 0; k < n; ++k) {
+    std::uint64_t b;
+    std::memcpy(&b, p + k, sizeof b);
+    bad |= static_cast<std::uint64_t>((b & expMask) == expMask);
+  }
+  return bad == 0;
+}
+}  // namespace
+
 void SpheroidModel::checkFinite() const {
-  if (s_.x.allFinite() && s_.v.allFinite()) return;
+  if (allFinite(s_.x) && allFinite(s_.v)) return;
   std::ostringstream msg;
   msg << "spheroid: a position or velocity became NaN or infinite at step " << step_
       << " (time step " << vv_.dt() << " too large for the forces?)";

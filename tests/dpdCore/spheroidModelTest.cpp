@@ -124,6 +124,31 @@ TEST(SpheroidModel, TooLargeTimeStepStopsWithInstabilityError) {
   EXPECT_THROW(model.advance(2000), InstabilityError);
 }
 
+TEST(SpheroidModel, NonFiniteForceStopsWithInstabilityErrorInThatStep) {
+  // A force that is NaN or infinite makes a velocity non-finite in the
+  // kick; the finiteness check at the end of step() must catch it then
+  // (every entry of x and v is checked, the exponent-bit test in
+  // checkFinite), before the next drift spreads it.
+  for (const double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    SmallSpheroid s;
+    s.params.hasCore = false;
+    SpheroidModel model(s.params, s.mesh);
+    model.advance(2);
+    const int nv = model.numShell();
+    model.setExternalForce([&](const Points&, const Points&, double t, Points& f) {
+      if (t > 3.5 * model.timeStep()) f(2, nv - 1) = bad;  // from step 4 on
+    });
+    model.step();  // step 3: finite
+    try {
+      model.step();
+      FAIL() << "no InstabilityError for a force " << bad;
+    } catch (const InstabilityError& e) {
+      EXPECT_NE(std::string(e.what()).find("NaN or infinite at step 4"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(SpheroidModel, RefusesAStateOfTheWrongSize) {
   SmallSpheroid s;
   SpheroidModel model(s.params, s.mesh);
