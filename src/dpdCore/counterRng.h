@@ -76,6 +76,13 @@ class CounterRng {
     const std::uint64_t hi = static_cast<std::uint32_t>(i < j ? j : i);
     return splitMix64(key_ + golden * ((lo << 32) | hi));
   }
+  // bits(lo, hi) for lo <= hi, without the ordering (edge lists that store
+  // i < j: one compare and branch fewer per pair).
+  std::uint64_t bitsOrdered(int lo, int hi) const {
+    return splitMix64(key_ + golden * ((static_cast<std::uint64_t>(static_cast<std::uint32_t>(lo))
+                                        << 32) |
+                                       static_cast<std::uint32_t>(hi)));
+  }
   // k-th number of the pair (k = 0 is bits(i, j)).
   std::uint64_t bits(int i, int j, unsigned k) const {
     const std::uint64_t b = bits(i, j);

@@ -88,17 +88,16 @@ DPDCORE_ALWAYS_INLINE void membraneEdgeBlock(const EdgePassData& c, const Membra
   using P = simd::Pack<T>;
   using V = simd::V3<T>;
   constexpr int W = P::W;
-  int vi[W], vj[W], v0[W], v3[W], t1[W], t2[W];
-  for (int l = 0; l < W; ++l) {
-    const MembraneEdge& ed = c.edges[k + l];
-    vi[l] = ed.i, vj[l] = ed.j, v0[l] = ed.w0, v3[l] = ed.w3, t1[l] = ed.t1, t2[l] = ed.t2;
-  }
-  const T lmax = P::gather([&](int l) { return c.edges[k + l].lmax; });
-  const T invLmax = P::gather([&](int l) { return c.edges[k + l].invLmax; });
-  const T kp = P::gather([&](int l) { return c.edges[k + l].kp; });
+  // (Indices read from the records where used: copied into small arrays
+  // first, they were shuffled through vector registers and the stack.)
+  const MembraneEdge* E = c.edges + k;
+  const T lmax = P::gather([&](int l) { return E[l].lmax; });
+  const T invLmax = P::gather([&](int l) { return E[l].invLmax; });
+  const T kp = P::gather([&](int l) { return E[l].kp; });
   const T one = P::splat(1.0), quarter = P::splat(0.25);
 
-  const V xi = simd::gather3<T>(c.x, vi), xj = simd::gather3<T>(c.x, vj);
+  const V xi = simd::gather3<T>(c.x, [&](int l) { return E[l].i; });
+  const V xj = simd::gather3<T>(c.x, [&](int l) { return E[l].j; });
   const V d = xj - xi;
   const T esq = simd::dot(d, d);
   const T l = simd::sqrt(esq);
@@ -128,18 +127,22 @@ DPDCORE_ALWAYS_INLINE void membraneEdgeBlock(const EdgePassData& c, const Membra
 
   // Viscosity (membraneViscosity.h): e_ij = (x_i - x_j) / l.
   const V e = (-invL) * d;
-  const V vij = simd::gather3<T>(c.v, vi) - simd::gather3<T>(c.v, vj);
+  const V vij = simd::gather3<T>(c.v, [&](int l) { return E[l].i; }) -
+                simd::gather3<T>(c.v, [&](int l) { return E[l].j; });
   std::uint64_t b0[W], b1[W], b2[W];
-  for (int q = 0; q < W; ++q) noise.bits(vi[q], vj[q], b0[q], b1[q], b2[q]);
+  for (int q = 0; q < W; ++q) noise.bitsOrdered(E[q].i, E[q].j, b0[q], b1[q], b2[q]);  // i < j
   fi = fi - P::splat(c.gT) * vij - (P::splat(c.gC) * simd::dot(vij, e)) * e +
        noise.forceFromBits<T>(b0, b1, b2, e);
 
   // Bending (bendingForce.h) with v1 = i, v2 = j, edge vector d.
   const T c0 = PerHinge ? P::gather([&](int q) { return c.c0[k + q]; }) : P::splat(c.gc0);
   const T s0 = PerHinge ? P::gather([&](int q) { return c.s0[k + q]; }) : P::splat(c.gs0);
-  const V x0 = simd::gather3<T>(c.x, v0), x3 = simd::gather3<T>(c.x, v3);
-  const V n1 = simd::gather3<T>(c.n, t1), n2 = simd::gather3<T>(c.n, t2);
-  const T i1 = simd::gather1<T>(c.invN, t1), i2 = simd::gather1<T>(c.invN, t2);
+  const V x0 = simd::gather3<T>(c.x, [&](int l) { return E[l].w0; });
+  const V x3 = simd::gather3<T>(c.x, [&](int l) { return E[l].w3; });
+  const V n1 = simd::gather3<T>(c.n, [&](int l) { return E[l].t1; });
+  const V n2 = simd::gather3<T>(c.n, [&](int l) { return E[l].t2; });
+  const T i1 = P::gather([&](int l) { return c.invN[E[l].t1]; });
+  const T i2 = P::gather([&](int l) { return c.invN[E[l].t2]; });
   const T invEsq = invL * invL;
   const T i12 = i1 * i2;
   const T cosT = simd::dot(n1, n2) * i12;
@@ -162,10 +165,10 @@ DPDCORE_ALWAYS_INLINE void membraneEdgeBlock(const EdgePassData& c, const Membra
       eSpring += P::lane(ePow, q);
     }
     eBend += P::lane(eHinge, q);
-    simd::addLane(c.f, v0[q], f0, q);
-    simd::addLane(c.f, v3[q], f3, q);
-    simd::addLane(c.f, vi[q], fI, q);
-    simd::subLane(c.f, vj[q], fJ, q);
+    simd::addLane(c.f, E[q].w0, f0, q);
+    simd::addLane(c.f, E[q].w3, f3, q);
+    simd::addLane(c.f, E[q].i, fI, q);
+    simd::subLane(c.f, E[q].j, fJ, q);
   }
 }
 

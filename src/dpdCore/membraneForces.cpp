@@ -137,15 +137,12 @@ MembraneForceSet::MembraneForceSet(std::vector<Triangle> tri, const MeshTopology
 namespace {
 // The triangle passes in lanes of triangles (simdPack.h: two per step with
 // SSE2, the same numbers bitwise as one by one; sums taken in triangle
-// order). Lane helpers for the vertices of triangles k .. k + W - 1:
-template <class T>
-struct TriangleLanes {
-  int a[simd::Pack<T>::W], b[simd::Pack<T>::W], c[simd::Pack<T>::W];
-  TriangleLanes(const Triangle* tri, int k) {
-    for (int l = 0; l < simd::Pack<T>::W; ++l)
-      a[l] = tri[k + l][0], b[l] = tri[k + l][1], c[l] = tri[k + l][2];
-  }
-};
+// order). Vertex a, b, c of the triangle in lane l: t[l][0], t[l][1], t[l][2]
+// with t = tri + k (read where used, not copied into index arrays).
+template <class T, int V>
+DPDCORE_ALWAYS_INLINE simd::V3<T> corner(const double* xp, const Triangle* t) {
+  return simd::gather3<T>(xp, [t](int l) { return t[l][V]; });
+}
 
 // computeTriangleGeometry (membraneGeometry.h) and enclosedVolume
 // (volumeConstraint.h) in one pass: the same operations in the same order.
@@ -154,10 +151,9 @@ DPDCORE_ALWAYS_INLINE void geometryBlock(const Triangle* tri, int k, const doubl
                                          const simd::V3<T>& o, TriangleGeometry& geo,
                                          double& total, double& volume) {
   using P = simd::Pack<T>;
-  const TriangleLanes<T> t(tri, k);
-  const simd::V3<T> xa = simd::gather3<T>(xp, t.a);
-  const simd::V3<T> n =
-      simd::cross(simd::gather3<T>(xp, t.b) - xa, simd::gather3<T>(xp, t.c) - xa);
+  const Triangle* t = tri + k;
+  const simd::V3<T> xa = corner<T, 0>(xp, t);
+  const simd::V3<T> n = simd::cross(corner<T, 1>(xp, t) - xa, corner<T, 2>(xp, t) - xa);
   const T len = simd::sqrt(simd::dot(n, n));
   const T area = P::splat(0.5) * len, inv = P::splat(1.0) / len;
   const T dv = simd::dot(xa - o, n);
@@ -205,27 +201,24 @@ DPDCORE_ALWAYS_INLINE void areaVolumeBlock(const Triangle* tri, int k, const dou
                                            double& local) {
   using P = simd::Pack<T>;
   using V = simd::V3<T>;
-  const TriangleLanes<T> t(tri, k);
+  const Triangle* t = tri + k;
   const T dAk = P::gather([&](int l) { return geo.area[k + l]; }) -
                 P::gather([&](int l) { return p.A0[k + l]; });
   const T cLocal = P::splat(p.kd) * dAk * P::gather([&](int l) { return p.invA0[k + l]; });
   const T eLocal = cLocal * dAk;
-  int idx[P::W];
-  for (int l = 0; l < P::W; ++l) idx[l] = k + l;
-  const V nk = simd::gather3<T>(geo.normal.data(), idx);
+  const V nk = simd::gather3<T>(geo.normal.data(), [k](int l) { return k + l; });
   const V n = (P::splat(-0.5) * (P::splat(cGlobal) + cLocal) *
                P::gather([&](int l) { return geo.invNormLength[k + l]; })) *
               nk;
   const V fv = P::splat(cVolume) * nk;
-  const V xa = simd::gather3<T>(xp, t.a), xb = simd::gather3<T>(xp, t.b),
-          xc = simd::gather3<T>(xp, t.c);
+  const V xa = corner<T, 0>(xp, t), xb = corner<T, 1>(xp, t), xc = corner<T, 2>(xp, t);
   const V fa = simd::cross(n, xc - xb), fb = simd::cross(n, xa - xc);
   const V fA = fa + fv, fB = fb + fv, fC = fv - (fa + fb);
   for (int l = 0; l < P::W; ++l) {
     local += P::lane(eLocal, l);
-    simd::addLane(fp, t.a[l], fA, l);
-    simd::addLane(fp, t.b[l], fB, l);
-    simd::addLane(fp, t.c[l], fC, l);
+    simd::addLane(fp, t[l][0], fA, l);
+    simd::addLane(fp, t[l][1], fB, l);
+    simd::addLane(fp, t[l][2], fC, l);
   }
 }
 

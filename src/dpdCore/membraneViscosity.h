@@ -125,9 +125,18 @@ class MembraneNoise {
     return {f.x, f.y, f.z};
   }
 
-  // The three hashes of edge (i, j) (symmetric in i, j).
+  // The three hashes of edge (i, j) (symmetric in i, j); bitsOrdered: the
+  // same for i <= j.
   void bits(int i, int j, std::uint64_t& b0, std::uint64_t& b1, std::uint64_t& b2) const {
-    b0 = rng_.bits(i, j);
+    if (i < j) {
+      bitsOrdered(i, j, b0, b1, b2);
+    } else {
+      bitsOrdered(j, i, b0, b1, b2);
+    }
+  }
+  void bitsOrdered(int i, int j, std::uint64_t& b0, std::uint64_t& b1,
+                   std::uint64_t& b2) const {
+    b0 = rng_.bitsOrdered(i, j);
     b1 = splitMix64(b0 + 2 * CounterRng::golden);
     b2 = splitMix64(b0 + 3 * CounterRng::golden);
   }

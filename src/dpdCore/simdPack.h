@@ -20,6 +20,7 @@
 #define DPDCORE_SIMDPACK_H
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #if defined(__SSE2__)
@@ -110,29 +111,31 @@ inline V3<T> cross(V3<T> a, V3<T> b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
-// Column idx[l] of a 3 x N column-major array in lane l.
-template <class T>
-inline V3<T> gather3(const double* p, const int* idx) {
-  return {Pack<T>::gather([&](int l) { return p[3 * idx[l]]; }),
-          Pack<T>::gather([&](int l) { return p[3 * idx[l] + 1]; }),
-          Pack<T>::gather([&](int l) { return p[3 * idx[l] + 2]; })};
-}
-template <class T>
-inline T gather1(const double* p, const int* idx) {
-  return Pack<T>::gather([&](int l) { return p[idx[l]]; });
+// Column idx(l) of a 3 x N column-major array in lane l. (Column pointers
+// first, then constant offsets: with p[3 * i + 1] the compiler built each
+// address apart and ran out of registers.)
+template <class T, class Index>
+inline V3<T> gather3(const double* p, Index&& idx) {
+  const double* col[Pack<T>::W];
+  for (int l = 0; l < Pack<T>::W; ++l) col[l] = p + 3 * static_cast<std::ptrdiff_t>(idx(l));
+  return {Pack<T>::gather([&](int l) { return col[l][0]; }),
+          Pack<T>::gather([&](int l) { return col[l][1]; }),
+          Pack<T>::gather([&](int l) { return col[l][2]; })};
 }
 // Lane l of a into column i of p: += (sign > 0) or -= (sign < 0).
 template <class T>
 inline void addLane(double* p, int i, V3<T> a, int l) {
-  p[3 * i] += Pack<T>::lane(a.x, l);
-  p[3 * i + 1] += Pack<T>::lane(a.y, l);
-  p[3 * i + 2] += Pack<T>::lane(a.z, l);
+  double* q = p + 3 * static_cast<std::ptrdiff_t>(i);
+  q[0] += Pack<T>::lane(a.x, l);
+  q[1] += Pack<T>::lane(a.y, l);
+  q[2] += Pack<T>::lane(a.z, l);
 }
 template <class T>
 inline void subLane(double* p, int i, V3<T> a, int l) {
-  p[3 * i] -= Pack<T>::lane(a.x, l);
-  p[3 * i + 1] -= Pack<T>::lane(a.y, l);
-  p[3 * i + 2] -= Pack<T>::lane(a.z, l);
+  double* q = p + 3 * static_cast<std::ptrdiff_t>(i);
+  q[0] -= Pack<T>::lane(a.x, l);
+  q[1] -= Pack<T>::lane(a.y, l);
+  q[2] -= Pack<T>::lane(a.z, l);
 }
 
 }  // namespace simd

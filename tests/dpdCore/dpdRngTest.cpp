@@ -21,6 +21,15 @@ TEST(DpdRng, SymmetricInPairAndDeterministic) {
     }
 }
 
+TEST(DpdRng, BitsOrderedIsBitsForOrderedPairs) {
+  // bitsOrdered(lo, hi) skips the ordering of bits(i, j): the same number
+  // for lo <= hi (including large indices, whose high bit is set in 32 bits).
+  const CounterRng r(42, 7, dpd::rngStream::membraneViscosity);
+  for (int i = 0; i < 60; ++i)
+    for (int j = i; j < 60; ++j) EXPECT_EQ(r.bitsOrdered(i, j), r.bits(j, i));
+  EXPECT_EQ(r.bitsOrdered(5, 2147483000), r.bits(2147483000, 5));
+}
+
 TEST(DpdRng, SeedStepStreamAndSubCounterAllChangeTheNumbers) {
   const CounterRng base(1, 0, 1);
   const CounterRng seed2(2, 0, 1), step2(1, 1, 1), stream2(1, 0, 2);
