@@ -13,6 +13,11 @@ add_executable(spheroidBench spheroidBench.cpp)
 target_link_libraries(spheroidBench PRIVATE dpdCore)
 target_compile_options(spheroidBench PRIVATE -Wall -Wextra -march=x86-64-v2)
 
+# Bitwise fingerprint of the same trajectories (before/after a speed-up).
+add_executable(spheroidFingerprint spheroidFingerprint.cpp)
+target_link_libraries(spheroidFingerprint PRIVATE dpdCore)
+target_compile_options(spheroidFingerprint PRIVATE -Wall -Wextra -march=x86-64-v2)
+
 # Benchmarks of the other plain-C++ parts (bench/<part>.cmake, each owns its own)
 foreach(part imagePipeline modelGap)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
