@@ -9,7 +9,16 @@
 //     (one sqrt and one division per edge for the three terms: the
 //     bending kernel's 1/|e|^2 is (1/l)^2);
 //   - the forces of the three terms on i and j are summed before one
-//     read-modify-write each.
+//     read-modify-write each;
+//   - two edges at a time in the two lanes of an SSE2 register
+//     (simdPack.h; x86-64 always has SSE2, other CPUs take one edge at a
+//     time): the kernel body is one template, instantiated for one edge
+//     (double) and for two (simd::D2), with loads and stores per lane and
+//     the forces and energies summed lane 0 first, so the two give bitwise
+//     the same numbers (membraneLanesTest.cpp), and the same as before the
+//     lanes (the trajectory of bench/spheroidBench's shell did not change
+//     in any bit). Measured (bench/README.md): 480 -> 325 instructions per
+//     edge.
 // The hinges are stored oriented so that their edge runs from v1 = i to
 // v2 = j (a dihedral (v0, v1, v2, v3) and its relabelling (v3, v2, v1, v0)
 // have the same triangles and the same angle theta), so e = d exactly.

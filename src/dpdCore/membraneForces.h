@@ -19,9 +19,12 @@
 // allocate. computeWithViscosity() adds the membrane viscosity (eqs. 3-5)
 // and, for WLC-POW, evaluates springs, bending and viscosity in one pass
 // over the edges (membraneEdgeForces.h); this is what SpheroidModel calls.
+// The geometry pass also sums the enclosed volume (measure(): one pass over
+// the triangles instead of two), and the passes over triangles run two
+// triangles at a time in SSE2 lanes (simdPack.h), bitwise the same numbers.
 // Measured by callgrind (1940 vertices, bench/README.md): per step about
-// 2.8 M instructions in the fused edge pass, 0.8 M in the triangle passes
-// (geometry, area and volume).
+// 1.9 M instructions in the fused edge pass, 0.56 M in the triangle passes
+// (geometry + volume, area + volume forces).
 #ifndef DPDCORE_MEMBRANEFORCES_H
 #define DPDCORE_MEMBRANEFORCES_H
 

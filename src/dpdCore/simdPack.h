@@ -4,9 +4,9 @@
 // A kernel body written with T, the operators below and Pack<T> computes,
 // in each lane, exactly the IEEE operations of the scalar body in the same
 // order (SSE2 add/sub/mul/div/sqrt are correctly rounded like their scalar
-// forms, and x86-64-v2 has no FMA to contract into): the two
-// instantiations give bitwise the same numbers (membraneEdgeForcesTest.cpp
-// checks that on the fused edge pass). Loads and stores stay per lane
+// forms, and -march=x86-64-v2, as libdpdCore is built, has no FMA to
+// contract into): the two instantiations give bitwise the same numbers
+// (membraneLanesTest.cpp checks that on the edge and triangle passes). Loads and stores stay per lane
 // (gathers/scatters of vertex data), so a lane pair that shares a vertex
 // is summed in the scalar order if the caller scatters lane 0, then lane 1.
 //

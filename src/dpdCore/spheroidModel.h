@@ -28,7 +28,8 @@
 //     counter-based.
 //
 //     Speed (bench/README.md): the membrane's spring, bending and
-//     viscosity terms run in one pass over the edges (membraneEdgeForces.h).
+//     viscosity terms run in one pass over the edges (membraneEdgeForces.h),
+//     two edges (or triangles) at a time in SSE2 lanes (simdPack.h).
 //
 // SourceFiles
 //     spheroidModel.cpp
