@@ -74,7 +74,9 @@ double wlcPowStiffness(double kBT, double p, double lmax, double kp, double m, d
 TimeStepEstimate estimateTimeStep(const ModelParameters& p) {
   TimeStepEstimate e;
   e.safety = p.timeStepSafety;
-  const double mass = p.mass;
+  // Shell terms act on the vertices (mass rho_s A0tot / Nv), core terms on
+  // the core particles (particleMass).
+  const double mass = p.vertexMass, coreMass = p.mass;
   const double ks = wlcPowStiffness(p.kBT, p.p, p.lmax, p.kp, p.m, p.l0);
   e.terms.push_back(term("WLC-POW springs", true, false, std::sqrt(6.0 * ks / mass)));
   e.terms.push_back(
@@ -92,13 +94,14 @@ TimeStepEstimate estimateTimeStep(const ModelParameters& p) {
     const double rc = p.coreCutoff, n = p.coreNumberDensity;
     const double neighbours = 4.0 * kPi * n * rc * rc * rc / 3.0;
     const double sumWD = 4.0 * kPi * n * rc * rc * rc / 30.0;
-    const double penalty = std::sqrt(2.0 * p.penaltyStrength / mass);
-    e.terms.push_back(term("core-membrane penalty", true, false, penalty));
-    e.terms.push_back(term("core-membrane penalty", false, false, penalty));
+    e.terms.push_back(term("core-membrane penalty", true, false,
+                           std::sqrt(2.0 * p.penaltyStrength / mass)));
+    e.terms.push_back(term("core-membrane penalty", false, false,
+                           std::sqrt(2.0 * p.penaltyStrength / coreMass)));
     e.terms.push_back(term("core conservative a_ij", false, false,
-                           std::sqrt(2.0 / 3.0 * (p.coreRepulsion / rc) * neighbours / mass)));
-    e.terms.push_back(
-        term("core DPD friction gamma", false, true, 2.0 / 3.0 * p.coreGamma * sumWD / mass));
+                           std::sqrt(2.0 / 3.0 * (p.coreRepulsion / rc) * neighbours / coreMass)));
+    e.terms.push_back(term("core DPD friction gamma", false, true,
+                           2.0 / 3.0 * p.coreGamma * sumWD / coreMass));
   }
   // Groups: (shell|core) x (elastic|friction); elastic omega^2 add, rates add.
   e.explicitLimit = kInf;
@@ -135,7 +138,9 @@ void validateTimeStep(double dt, const ModelParameters& p) {
     throw InputError("timeStep dt = " + num(dt) + " (model units), expected a finite value > 0");
   }
   const TimeStepEstimate e = estimateTimeStep(p);
-  if (dt > e.stable) {
+  // A relative round-off slack: the stable step itself, passed through SI
+  // and back (modelGap sets dt = stableTimeStep in seconds), must pass.
+  if (dt > e.stable * (1.0 + 1e-9)) {
     throw InputError("timeStep dt = " + num(dt) + " (model units, " +
                      num(p.units.timeToSI(dt)) + " s) exceeds the stable time step " +
                      num(e.stable) + " = timeStepSafety " + num(e.safety) +
@@ -215,12 +220,21 @@ std::vector<DerivedProperty> derivedProperties(const ModelParameters& p) {
   addQ("2D membrane viscosity eta_m^M x F tau / L", p.membraneViscosity, Quantity::Friction);
   addQ("gammaT", p.gammaT, Quantity::Friction);
   addQ("gammaC", p.gammaC, Quantity::Friction);
-  addQ("particle mass", p.mass, Quantity::Mass);
+  add("shell surface density rho_s", p.shellSurfaceDensity,
+      p.shellSurfaceDensity * u.toSI(Quantity::Mass, 1.0) / u.toSI(Quantity::Area, 1.0), "kg/m^2");
+  addQ("shell vertex mass rho_s A0tot / Nv", p.vertexMass, Quantity::Mass);
+  addQ("shell mass rho_s A0tot", p.vertexMass * p.numVertices, Quantity::Mass);
+  addQ("core particle mass", p.mass, Quantity::Mass);
   const double tVisc = p.membraneViscosity * p.diameter / p.youngModulus;
-  const double tInertia = p.mass / p.gammaT;
+  const double tInertia = p.vertexMass / p.gammaT;
   addQ("viscous relaxation eta_m D0 / Y", tVisc, Quantity::Time);
   addQ("inertial time m / gammaT", tInertia, Quantity::Time);
   addPure("inertia ratio (m / gammaT) / t_visc", tInertia / tVisc);
+  // The whole shell's inertia (what rho_s, not the vertex mass, sets): its
+  // elastic ringing has periods of order 2 pi times this; compare it with
+  // the time scales of the load.
+  addQ("shell inertial time (D0/2) sqrt(rho_s / Y)",
+       0.5 * p.diameter * std::sqrt(p.shellSurfaceDensity / p.youngModulus), Quantity::Time);
 
   if (p.hasCore) {
     addPure("core particles N = n V0tot", p.numCoreParticles);
@@ -258,7 +272,7 @@ std::string derivedPropertiesTable(const ModelParameters& p) {
   s += std::string(84, '-') + "\n";
 
   const double tVisc = p.membraneViscosity * p.diameter / p.youngModulus;
-  const double tInertia = p.mass / p.gammaT;
+  const double tInertia = p.vertexMass / p.gammaT;
   const double ratio = tInertia / tVisc;
   std::snprintf(line, sizeof line,
                 "%s: m/gammaT = %.3g << t_visc = eta_m D0/Y = %.3g model times "

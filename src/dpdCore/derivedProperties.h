@@ -14,11 +14,16 @@
 // Fedosov's kb = 2 kc / sqrt3): Foppl-von Karman number gamma = Y R^2 /
 // kappa (R = D0/2) and effective thickness h = sqrt(12 (1 - nu^2) kappa / Y)
 // (from kappa = Y h^2 / (12 (1 - nu^2)) with the 2D Y). Viscous relaxation time
-// t_visc = eta_m^M D0^M / Y^M, inertial time m / gammaT.
+// t_visc = eta_m^M D0^M / Y^M, inertial time m_v / gammaT (m_v the vertex
+// mass rho_s A0tot / Nv), and the whole shell's inertial time
+// (D0/2) sqrt(rho_s / Y), independent of Nv: the local ratio m_v/gammaT
+// says nothing about the shell ringing as a whole under a load.
 //
 // Time step (explicit velocity-Verlet: an undamped mode of angular frequency
 // omega is stable for omega dt < 2, a friction rate lambda for lambda dt < 2).
-// Angular frequencies of the fastest mode of each term, for particle mass m,
+// Angular frequencies of the fastest mode of each term, for particle mass m
+// (shell terms: the vertex mass m_v = rho_s A0tot / Nv; core terms: the core
+// particle mass; the penalty appears once for each side),
 // derived for a flat triangular lattice of edge l0 (the shell's local
 // geometry; lattice sums evaluated over the Brillouin zone):
 //   WLC-POW springs   omega^2 = 6 k_s / m,  k_s = U''(l0) = kBT/(p lmax)

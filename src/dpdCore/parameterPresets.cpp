@@ -25,6 +25,7 @@ SpheroidParameters paperTable1() {
   s.youngModel = 400.0;
   s.membraneViscosityModel = 400.0 * 5.1e-2;
   s.particleMass = 1.0;
+  s.shellSurfaceDensity = kDefaultShellSurfaceDensity;  // 1 per vertex at 1940 vertices
   s.hasCore = true;
   s.coreCutoff = kDefaultCoreCutoff;
   s.coreNumberDensity = kDefaultCoreNumberDensity;
@@ -63,6 +64,7 @@ SpheroidParameters healthyRbcFedosov2010() {
   s.youngModel = 4.0 * 5200.0 * mu0Fedosov / (5200.0 + mu0Fedosov);
   s.membraneViscosityModel = 100.0;
   s.particleMass = 1.0;
+  s.shellSurfaceDensity = 500.0 / 135.0;  // Fedosov's unit mass per vertex at Nv = 500
   s.hasCore = false;
   s.penaltyStrength.reset();
   s.timeStep.reset();

@@ -71,7 +71,12 @@ SpheroidModel::SpheroidModel(const ModelParameters& params, const TriMesh& shell
 
   const int n = nv_ + nc_;
   s_.resize(n);
-  if (params.mass != 1.0) s_.invMass = Eigen::VectorXd::Constant(n, 1.0 / params.mass);
+  // Shell vertices: rho_s A0tot / Nv each (spheroidParameters.h); core: particleMass.
+  if (params.vertexMass != 1.0 || params.mass != 1.0) {
+    s_.invMass.resize(n);
+    s_.invMass.head(nv_).setConstant(1.0 / params.vertexMass);
+    s_.invMass.tail(nc_).setConstant(1.0 / params.mass);
+  }
   s_.x.leftCols(nv_) = shell.x;
   xShell_.resize(3, nv_);
   fShell_.resize(3, nv_);
@@ -89,10 +94,11 @@ SpheroidModel::SpheroidModel(const ModelParameters& params, const TriMesh& shell
 
   // Maxwell-Boltzmann velocities, zero net momentum.
   const CounterRng rng(options_.seed, 0, rngStream::spheroidVelocities);
-  const double sd = std::sqrt(params.kBT / params.mass);
-  for (int i = 0; i < n; ++i)
+  for (int i = 0; i < n; ++i) {
+    const double sd = std::sqrt(params.kBT / (i < nv_ ? params.vertexMass : params.mass));
     for (int d = 0; d < 3; ++d) s_.v(d, i) = sd * rng.gaussian(i, d);
-  if (n > 0) s_.v.colwise() -= s_.v.rowwise().mean();
+  }
+  if (n > 0) s_.v.colwise() -= totalMomentum() / (nv_ * params.vertexMass + nc_ * params.mass);
 
   vv_.initForces(s_, [this](const Points& x, const Points& v, Points& f) {
     computeForces(x, v, f);
@@ -261,12 +267,14 @@ void SpheroidModel::bounceBack() {
     const double s = n.dot(s_.x.col(i) - s_.x.col(j));
     if (s <= 0.0) continue;
     s_.x.col(i) -= (2.0 * s) * n;
-    // Equal masses: exchanging the normal velocity components reverses the
-    // relative normal velocity and conserves momentum.
+    // An elastic collision along n: the relative normal velocity reverses
+    // and momentum is conserved (core mass mc, vertex mass mv; equal masses
+    // exchange their normal components).
     const double vn = n.dot(s_.v.col(i) - s_.v.col(j));
     if (vn > 0.0) {
-      s_.v.col(i) -= vn * n;
-      s_.v.col(j) += vn * n;
+      const double mc = params_.mass, mv = params_.vertexMass;
+      s_.v.col(i) -= (2.0 * mv / (mc + mv)) * vn * n;
+      s_.v.col(j) += (2.0 * mc / (mc + mv)) * vn * n;
     }
   }
 }
@@ -327,14 +335,17 @@ double groupTemperature(const Points& v, double mass) {
 }  // namespace
 
 double SpheroidModel::shellTemperature() const {
-  return groupTemperature(s_.v.leftCols(nv_), params_.mass);
+  return groupTemperature(s_.v.leftCols(nv_), params_.vertexMass);
 }
 
 double SpheroidModel::coreTemperature() const {
   return groupTemperature(s_.v.rightCols(nc_), params_.mass);
 }
 
-Vec3 SpheroidModel::totalMomentum() const { return params_.mass * s_.v.rowwise().sum(); }
+Vec3 SpheroidModel::totalMomentum() const {
+  return params_.vertexMass * s_.v.leftCols(nv_).rowwise().sum() +
+         params_.mass * s_.v.rightCols(nc_).rowwise().sum();
+}
 
 int SpheroidModel::countLeakedCore() const {
   return countOutside(s_.x.leftCols(nv_), membrane_->triangles(), s_.x.rightCols(nc_));

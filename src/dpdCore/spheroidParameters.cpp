@@ -99,6 +99,8 @@ ModelParameters derive(const SpheroidParameters& in, double areaTotal, double vo
   p.gammaT = gammaTFromViscosity(p.membraneViscosity, in.gammaCOverGammaT);
   p.gammaC = in.gammaCOverGammaT * p.gammaT;
   p.mass = in.particleMass;
+  p.shellSurfaceDensity = in.shellSurfaceDensity;
+  p.vertexMass = in.shellSurfaceDensity * areaTotal / p.numVertices;
 
   p.hasCore = in.hasCore;
   if (in.hasCore) {
@@ -191,6 +193,8 @@ void validate(const SpheroidParameters& in) {
   requirePositive("membraneViscosityModel eta_m^M", in.membraneViscosityModel,
                   "(model units)");
   requirePositive("particleMass", in.particleMass, "(model units)");
+  requirePositive("shellSurfaceDensity rho_s", in.shellSurfaceDensity,
+                  "(model mass per model area)");
 
   if (in.hasCore) {
     requirePositive("coreNumberDensity", in.coreNumberDensity, "1/m^3");

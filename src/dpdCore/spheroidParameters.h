@@ -31,7 +31,9 @@
 //   d0Model                  | model    | 286.07           | D0^M (Table 1), sets L = D0/D0^M
 //   youngModel               | model    | 400              | Y^M (Table 1 Y_0^M)
 //   membraneViscosityModel   | model    | 20.4             | eta_m^M = 400 x 0.051 (Table 1 "400 eta_m")
-//   particleMass             | model    | 1                | mass of every particle
+//   particleMass             | model    | 1                | mass of a core particle
+//   shellSurfaceDensity      | model    | 0.0075458        | rho_s, shell mass per area; each
+//                            |          | 1940/(pi 286.07^2) vertex: rho_s A0tot / Nv (see below)
 //   hasCore                  | -        | true             | fill the shell with core particles
 //   coreNumberDensity        | 1/m^3    | 2 / (16e-6)^3    | n, so that n rc^3 = 2
 //   coreCutoff               | m        | 16e-6            | rc of the core pair forces (eq. 2)
@@ -68,6 +70,21 @@
 //   dissipation ~1/7 of the membrane's, so the calibrated eta_m governs the
 //   dynamics as in the paper.
 //
+// - Shell mass (model units: it is artificial, the real shell's inertia is
+//   negligible at Re << 1): a SURFACE DENSITY rho_s, not a mass per vertex,
+//   so that the shell's mass, and with it its inertial response to a load,
+//   does not depend on Nv. A fixed mass per vertex (the former
+//   particleMass for every particle) makes the total mass grow as Nv: on
+//   the 80 um shell under the compression schedule of src/modelGap the
+//   shell then rings with a period growing as sqrt(Nv) (0.03 s at 162
+//   vertices, 0.25 s at 2562) and its camera strain differed by RMS 0.019
+//   (162 vs 642) and 0.044 (642 vs 2562); with one rho_s the differences
+//   shrink, 0.0041 and 0.0025 (tutorials/modelGap/README.md, "Is the
+//   shell resolution-converged?"). The default is the paper's shell at its
+//   resolution: one model mass per vertex of the 1940-vertex, D0^M =
+//   286.07 shell. The core particles keep particleMass (the core is a DPD
+//   fluid of a given number density, independent of Nv).
+//
 // deriveModelParameters() turns the inputs into everything the force terms
 // need, in model units; the mean edge length l0 is either L_eff =
 // sqrt(4 A0 / sqrt3) with A0 = A0tot / Nt (the paper's Table 1, Fedosov's
@@ -89,6 +106,11 @@ namespace dpd {
 constexpr double kDefaultCoreCutoff = 16e-6;  // m
 constexpr double kDefaultCoreNumberDensity =
     2.0 / (kDefaultCoreCutoff * kDefaultCoreCutoff * kDefaultCoreCutoff);  // 1/m^3
+
+// Default shell surface density (model mass per model area): one model mass
+// per vertex of the paper's shell (1940 vertices on a sphere of D0^M = 286.07).
+constexpr double kDefaultShellSurfaceDensity =
+    1940.0 / (3.14159265358979323846 * 286.07 * 286.07);
 
 struct SpheroidParameters {
   // Shell geometry and temperature
@@ -118,7 +140,8 @@ struct SpheroidParameters {
   double d0Model = 286.07;                     // D0^M
   double youngModel = 400.0;                   // Y^M
   double membraneViscosityModel = 400.0 * 5.1e-2;  // eta_m^M
-  double particleMass = 1.0;                   // m_particle (model)
+  double particleMass = 1.0;                   // core particle mass (model)
+  double shellSurfaceDensity = kDefaultShellSurfaceDensity;  // rho_s (model mass / model area)
 
   // Core (free DPD particles inside the shell)
   bool hasCore = true;
@@ -168,7 +191,9 @@ struct ModelParameters {
   // Membrane viscosity (eqs. 3-4): eta_m^M = sqrt3 gT + sqrt3 gC / 4
   double membraneViscosity = 0;
   double gammaT = 0, gammaC = 0;
-  double mass = 0;                // particle mass
+  double mass = 0;                // core particle mass (particleMass)
+  double shellSurfaceDensity = 0; // rho_s
+  double vertexMass = 0;          // shell vertex mass rho_s A0tot / Nv
 
   // Core
   bool hasCore = false;

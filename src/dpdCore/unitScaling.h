@@ -30,10 +30,11 @@
 // (surface) membrane viscosity in N s/m implied by a run is therefore
 // eta_m^M * unit(Friction) = eta_m^P * L; it depends on the choice of D0^M.
 //
-// The particle mass is a model parameter (1 model mass by default): the
-// spheroid's inertia is artificial but negligible as long as the inertial
-// time m/gammaT is much shorter than the shell's viscous relaxation time
-// eta_m^M D0^M / Y^M (derivedProperties prints the ratio).
+// The masses are model parameters (spheroidParameters.h: the shell's surface
+// density rho_s, so that its inertia does not depend on the number of
+// vertices, and the core particle mass): the spheroid's inertia is
+// artificial, and should stay small next to its viscous relaxation
+// (derivedProperties prints m_v/gammaT against eta_m^M D0^M / Y^M).
 //
 // Usage
 //     UnitScaling u = UnitScaling::fromMembrane(286e-6, 286.07, Y, 400, 5.1e-2, 20.4);

@@ -1,6 +1,6 @@
 #!/bin/bash
-# spheroidFoam: a neutrally buoyant capsule (DPD particle mass lowered so
-# that the shell's mass is rho x its volume) at rest in a periodic box of
+# spheroidFoam: a neutrally buoyant capsule (shell surface density lowered
+# so that the shell's mass is rho x its volume) at rest in a periodic box of
 # fluid in uniform motion, 1 mm/s along x, is carried by the flow: after
 # 5 ms (several relaxation times m/zeta) its mean velocity is within 3 %
 # of the fluid's mean velocity, and that within 5 % of 1 mm/s. For the
@@ -15,7 +15,7 @@ check() {
     sed -i 's/^internalField   uniform (0 0 0);/internalField   uniform (1e-3 0 0);/' 0/U
     blockMesh > log.blockMesh 2>&1 || fail "blockMesh"
     sp=constant/spheroidProperties
-    foamDictionary -entry particleMassModel -set 0.1 $sp >/dev/null
+    foamDictionary -entry shellSurfaceDensityModel -set 6.3012e-5 $sp >/dev/null
     foamDictionary -entry coupling/type -set "$1" $sp >/dev/null
     [ "$1" = ibm ] && foamDictionary -entry coupling/thermalNoise -remove $sp >/dev/null
     foamDictionary -entry endTime -set 5e-3 system/controlDict >/dev/null

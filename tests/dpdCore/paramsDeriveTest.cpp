@@ -92,7 +92,7 @@ TEST(ParamsDerive, Table1NumbersFixedByFormulas) {
   EXPECT_LT(rel(p.penaltyStrength, 4 * p.shearModulus / kSqrt3), 1e-12);
 
   // Inertia negligible and the automatic dt is stable, two digits.
-  EXPECT_LT(p.mass / p.gammaT, 0.1 * p.membraneViscosity * p.diameter / p.youngModulus);
+  EXPECT_LT(p.vertexMass / p.gammaT, 0.1 * p.membraneViscosity * p.diameter / p.youngModulus);
   EXPECT_LE(p.timeStep, stableTimeStep(p));
   EXPECT_GT(p.timeStep, 0.9 * stableTimeStep(p));
 }
@@ -208,7 +208,7 @@ TEST(ParamsPresets, HealthyRbcReproducesFedosovsModelConstants) {
   // L_eff from the RBC's own area: sqrt(4 (135 / 996) / sqrt3) = 0.559 um.
   EXPECT_NEAR(p.l0, std::sqrt(4 * 135.0 / 996 / kSqrt3), 1e-12);
   // Inertia negligible with eta_m^M = 100.
-  EXPECT_LT(p.mass / p.gammaT, 0.01 * p.membraneViscosity * p.diameter / p.youngModulus);
+  EXPECT_LT(p.vertexMass / p.gammaT, 0.01 * p.membraneViscosity * p.diameter / p.youngModulus);
   EXPECT_NE(derivedPropertiesTable(p).find("Inertia negligible"), std::string::npos);
 }
 

@@ -80,7 +80,7 @@ TEST(ParamsTimeStep, TermEstimatesMatchMeasuredFastestModes) {
                          makeVolumeConstraint(kv, mesh.tri, mesh.x));
     return largestEigenvalue([&](const Points& y, Points& f) { set.compute(y, f); }, mesh.x,
                              1e-5 * p.l0, 300) /
-           p.mass;
+           p.vertexMass;
   };
   struct Case {
     const char* name;
@@ -116,7 +116,7 @@ TEST(ParamsTimeStep, TermEstimatesMatchMeasuredFastestModes) {
             addMembraneViscosity(mv, topo.edges, mesh.x, vel, 1.0, 1, 0, f);
           },
           Points::Zero(3, mesh.numVertices()), 1.0, 300) /
-      p.mass;
+      p.vertexMass;
   const double est = estimatedOmega2(e, "membrane viscosity gammaT, gammaC");
   std::cout << "membrane viscosity: lambda estimated " << est << ", measured " << friction << "\n";
   EXPECT_NEAR(est / friction, 1.0, 0.25);
@@ -145,8 +145,13 @@ TEST(ParamsTimeStep, PositiveAndOrderedSensibly) {
   EXPECT_LT(dtWith([](SpheroidParameters& s) { s.kv *= 4; }), dt0);
   EXPECT_LT(dtWith([](SpheroidParameters& s) { s.bendingRigidity *= 4; }), dt0);
   EXPECT_GT(dtWith([](SpheroidParameters& s) { s.kv /= 4; }), dt0);
-  // Heavier particles (elastic limit): dt grows as sqrt(mass).
-  EXPECT_NEAR(dtWith([](SpheroidParameters& s) { s.particleMass = 4; }) / dt0, 2.0, 1e-12);
+  // A heavier shell (elastic limit): dt grows as sqrt(mass).
+  EXPECT_NEAR(dtWith([](SpheroidParameters& s) {
+                s.shellSurfaceDensity *= 4;
+                s.particleMass = 4;
+              }) / dt0,
+              2.0,
+              1e-12);
   // Proportional to the safety factor.
   EXPECT_NEAR(dtWith([](SpheroidParameters& s) { s.timeStepSafety = 0.1; }) / dt0, 0.5, 1e-12);
   // A very viscous membrane makes friction the limit, and dt ~ 1/eta_m^M.

@@ -318,7 +318,9 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
 
     const scalar Mf = fluidMass();
     Info<< "Fluid mass dragged by a shell vertex (all moving together): "
-        << Mf << " kg; DPD particle mass " << params_.units.massToSI(params_.mass)
+        << Mf << " kg; DPD shell vertex mass "
+        << params_.units.massToSI(params_.vertexMass)
+        << " kg, core particle mass " << params_.units.massToSI(params_.mass)
         << " kg" << nl;
 
     spheroidCouplingContext ctx{params_, nv, deltaT_, Mf, props_.options().seed};

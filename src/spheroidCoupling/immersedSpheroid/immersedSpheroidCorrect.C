@@ -116,13 +116,12 @@ Foam::vector Foam::immersedSpheroid::momentum() const
 {
     const label nv = model_->numShell();
     const dpd::Points& v = model_->velocities();
-    const dpd::Vec3 P =
-        params_.mass
-       *(
-            coupling_->massiveShell()
-          ? dpd::Vec3(v.rowwise().sum())
-          : dpd::Vec3(v.rightCols(v.cols() - nv).rowwise().sum())
-        );
+    // Shell vertices (mass rho_s A0tot/Nv) only when they carry momentum
+    dpd::Vec3 P = params_.mass*dpd::Vec3(v.rightCols(v.cols() - nv).rowwise().sum());
+    if (coupling_->massiveShell())
+    {
+        P += params_.vertexMass*dpd::Vec3(v.leftCols(nv).rowwise().sum());
+    }
     const scalar unit = params_.units.massToSI(1)*params_.units.velocityToSI(1);
     return unit*vector(P.x(), P.y(), P.z());
 }

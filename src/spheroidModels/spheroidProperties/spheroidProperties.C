@@ -97,6 +97,10 @@ void Foam::spheroidProperties::readPhysical()
     p.membraneViscosityModel =
         getPositiveOrDefault(d, "membraneViscosityModel", 400.0*5.1e-2, "model");
     p.particleMass = getPositiveOrDefault(d, "particleMassModel", 1.0, "model");
+    p.shellSurfaceDensity = getPositiveOrDefault
+    (
+        d, "shellSurfaceDensityModel", dpd::kDefaultShellSurfaceDensity, "model"
+    );
     p.timeStepSafety =
         getInRangeOrDefault(d, "timeStepSafety", 0.2, 0, 1, true, false, "");
 
@@ -246,7 +250,8 @@ Foam::spheroidProperties::spheroidProperties
             "bendingRigidity", "ka", "kd", "kv", "membraneViscosity",
             "x0", "m", "gammaCOverGammaT", "outerViscosity",
             "innerViscosity", "d0Model", "youngModel",
-            "membraneViscosityModel", "particleMassModel", "timeStepSafety",
+            "membraneViscosityModel", "particleMassModel",
+            "shellSurfaceDensityModel", "timeStepSafety",
             "seed", "membraneLaw", "skalakC", "restLength", "areaReference",
             "spontaneousAngle",
             "verletLambda", "shape", "core", "load", "output"

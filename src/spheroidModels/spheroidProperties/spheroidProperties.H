@@ -58,7 +58,8 @@ Usage
         d0Model           | D0 in model units                | no  | 286.07
         youngModel        | Y in model units                 | no  | 400
         membraneViscosityModel | eta_m in model units        | no  | 20.4
-        particleMassModel | particle mass in model units     | no  | 1
+        particleMassModel | core particle mass in model units | no | 1
+        shellSurfaceDensityModel | shell mass per area in model units (each vertex: rho_s A0tot/Nv, so the shell's inertia does not depend on Nv) | no | 1940/(pi 286.07^2) = 0.0075458 (1 per vertex of the paper's shell)
         timeStepSafety    | stable dt = safety x explicit limit, (0,1] | no | 0.2
         seed              | random seed (integer >= 0)       | no  | 1
         membraneLaw       | wlcPow, neoHookean or skalak     | no  | wlcPow

@@ -62,7 +62,7 @@ void Foam::spheroidDataWriter::writeHeader
     cols.append("energyAreaLocal [J]  (eq. 13, second term)");
     cols.append("energyVolume [J]  (eq. 14)");
     cols.append("energyCorePairs [J]  (eq. 2, conservative)");
-    cols.append("energyKineticShell [J]  (1/2 m v^2, m the model particle mass in kg)");
+    cols.append("energyKineticShell [J]  (1/2 m v^2, m the model vertex mass rho_s A0tot/Nv in kg)");
     cols.append("energyKineticCore [J]");
     cols.append("meanStrain [-]  (mean of the segment strains, paper Fig. 6)");
     cols.append("perimeterStrain [-]  (P/P(t=0) - 1)");
@@ -221,6 +221,7 @@ void Foam::spheroidDataWriter::write
     const scalar L = u.length();
     const label nv = model.numShell(), nc = model.numCore();
     const scalar mass = model.parameters().mass;
+    const scalar vertexMass = model.parameters().vertexMass;
 
     const dpd::TriMesh shell = model.shell();
     const dpd::Vec3 c = dpd::centroid(shell.x);
@@ -243,7 +244,7 @@ void Foam::spheroidDataWriter::write
         << ' ' << u.energyToSI(e.membrane.areaLocal)
         << ' ' << u.energyToSI(e.membrane.volume)
         << ' ' << u.energyToSI(e.corePairs)
-        << ' ' << u.energyToSI(kinetic(model.velocities(), 0, nv, mass))
+        << ' ' << u.energyToSI(kinetic(model.velocities(), 0, nv, vertexMass))
         << ' ' << u.energyToSI(kinetic(model.velocities(), nv, nc, mass))
         << ' ' << s.meanStrain
         << ' ' << s.perimeterStrain

@@ -18,7 +18,7 @@ Foam::spheroidCoupling::spheroidCoupling
 )
 :
     dict_(dict),
-    mass_(ctx.params.mass),
+    mass_(ctx.params.vertexMass),
     numShell_(ctx.numShell)
 {}
 

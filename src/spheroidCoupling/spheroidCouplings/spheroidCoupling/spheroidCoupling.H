@@ -91,7 +91,7 @@ protected:
         //- The sub-dictionary coupling
         const dictionary dict_;
 
-        //- Particle mass [model]
+        //- Shell vertex mass rho_s A0tot/Nv [model]
         const scalar mass_;
 
         //- Number of shell vertices
