@@ -50,7 +50,7 @@ expectFailure "negative force" constant/spheroidProperties.test 's/force 560e-12
 expectFailure "unknown load type" $props 's/type            compression;/type            squeeze;/' \
     "Unknown spheroidLoad type squeeze" "Valid spheroidLoad types" "compression" "poles" "$props"
 expectFailure "deltaT above the stability limit" system/controlDict.test 's/deltaT 4e-5/deltaT 5e-5/' \
-    "Entry 'deltaT' = 5e-05 \[s\]" "system/controlDict" "above the stable DPD time step 4.35"
+    "Entry 'deltaT' = 5e-05 \[s\]" "system/controlDict" "above the stable DPD time step 4.17"
 expectFailure "misspelt sub-dictionary entry" $props 's/contactFraction 0.05;/contactFraktion 0.05;/' \
     "Unknown entry 'contactFraktion'" "spheroidProperties.load"
 expectFailure "unknown controlDict entry" system/controlDict 's/^writePrecision /writePrecission /' \
