@@ -41,17 +41,6 @@ using namespace modelGap;
 
 namespace {
 
-CompressionSetup smallSetup(int nv, std::uint64_t seed) {
-  CompressionSetup s;
-  s.physical.diameter = 80e-6;
-  s.physical.d0Model = 80;
-  s.physical.numVertices = nv;
-  s.physical.hasCore = false;
-  s.options.seed = seed;
-  s.force = 560e-12;
-  return s;
-}
-
 // The hidden effects at a realistic strength (the catalogue's nominal)
 bool hiddenVariant(const std::string& effect, ModelVariant& v) {
   if (effect == "none") return true;
@@ -103,7 +92,7 @@ int decompose(const std::string& what, std::map<std::string, std::string>& o) {
   so.noiseFraction = std::stod(o["noise"]);
   so.clockOffset = std::stod(o["offset"]);
   so.noiseSeed = seed + 1000;
-  CompressionSetup fine = smallSetup(std::stoi(o["dataVertices"]), seed);
+  CompressionSetup fine = smallShellSetup(std::stoi(o["dataVertices"]), seed);
   fine.sampleInterval = 0.0025;
   const Series sd = simulateCompression(fine, v);
   const DataTable noisy = syntheticDataFrom(sd, fine.numPoints, so);
@@ -135,8 +124,8 @@ int decompose(const std::string& what, std::map<std::string, std::string>& o) {
     r.all = std::sqrt(ss / on.names.size());
     line("noise (data - exact data)", r);
   }
-  CompressionSetup fine1 = smallSetup(std::stoi(o["modelErrorVertices"]), 1);
-  CompressionSetup coarse = smallSetup(std::stoi(o["modelVertices"]), 1);
+  CompressionSetup fine1 = smallShellSetup(std::stoi(o["modelErrorVertices"]), 1);
+  CompressionSetup coarse = smallShellSetup(std::stoi(o["modelVertices"]), 1);
   coarse.timeStep = std::min(stableTimeStep(coarse, {}), stableTimeStep(coarse, v));
   fine1.timeStep = std::min(stableTimeStep(fine1, {}), stableTimeStep(fine1, v));
   const Series f1 = simulateCompression(fine1, v), f0 = simulateCompression(fine1, {});
@@ -201,7 +190,7 @@ int main(int argc, char** argv) {
       so.noiseFraction = std::stod(o["noise"]);
       so.clockOffset = std::stod(o["offset"]);
       so.noiseSeed = seed + 1000;
-      CompressionSetup fine = smallSetup(std::stoi(o["dataVertices"]), seed);
+      CompressionSetup fine = smallShellSetup(std::stoi(o["dataVertices"]), seed);
       fine.sampleInterval = 0.0025;
       data = syntheticData(fine, v, so, &knownSigma);
       data.file = "synthetic(" + what + ", seed " + o["seed"] + ")";
@@ -216,7 +205,7 @@ int main(int argc, char** argv) {
       std::cerr << "unknown mode " << mode << "\n";
       return 2;
     }
-    CompressionSetup model = smallSetup(std::stoi(o["modelVertices"]), 1);
+    CompressionSetup model = smallShellSetup(std::stoi(o["modelVertices"]), 1);
     WorkflowOptions wo;
     wo.calibration = {makeCalibration("shearModulus")};
     wo.catalogue = defaultCatalogue();

@@ -6,6 +6,18 @@
 
 namespace modelGap {
 
+CompressionSetup smallShellSetup(int nv, std::uint64_t seed) {
+  CompressionSetup s;
+  s.physical.diameter = 80e-6;
+  s.physical.d0Model = 80;
+  s.physical.numVertices = nv;
+  s.physical.hasCore = false;
+  s.physical.shellSurfaceDensity = kSmallShellSurfaceDensity;
+  s.options.seed = seed;
+  s.force = 560e-12;
+  return s;
+}
+
 DataTable syntheticData(const CompressionSetup& fine, const ModelVariant& hidden,
                         const SyntheticOptions& opt, std::vector<double>* sigmaOut) {
   return syntheticDataFrom(simulateCompression(fine, hidden), fine.numPoints, opt, sigmaOut);

@@ -30,6 +30,19 @@ struct SyntheticOptions {
   std::vector<std::string> columns = {};  // empty: strain, segmentStrain*, projectedArea
 };
 
+// The small shell of the proof and its tests: 80 um, no core, the paper's
+// material, 560 pN per side, nv vertices. Its mass is one surface density
+// at every nv (so that the shells converge with nv, tests/dpdCore/
+// shellConvergenceTest.cpp): one model mass per vertex of the 642-vertex
+// shell, kSmallShellSurfaceDensity = 642/(pi 80^2), 4.2 x the default
+// density of the paper's shell (one per vertex at 1940 vertices of 286 um).
+// Why not the default: the proof's data and fine fits run on 642 vertices,
+// and the default's lighter vertices halve the stable step there (the 7
+// hidden-effect tests went from 160 to 270 s of CPU each, past issue 7's
+// 10 minutes in CI); the inertia this leaves is the same on every shell.
+constexpr double kSmallShellSurfaceDensity = 642.0/(3.14159265358979323846*80.0*80.0);
+CompressionSetup smallShellSetup(int nv, std::uint64_t seed);
+
 DataTable syntheticData(const CompressionSetup& fine, const ModelVariant& hidden,
                         const SyntheticOptions& opt, std::vector<double>* sigma = nullptr);
 // The same from a model series already run (numPoints outline points);

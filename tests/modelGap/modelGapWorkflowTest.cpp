@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "synthetic.h"
 #include "workflow.h"
 
 using namespace modelGap;
@@ -15,12 +16,7 @@ using namespace modelGap;
 namespace {
 
 CompressionSetup shell(int nv, std::uint64_t seed) {
-  CompressionSetup c;
-  c.physical.diameter = 80e-6;
-  c.physical.d0Model = 80;
-  c.physical.numVertices = nv;
-  c.physical.hasCore = false;
-  c.options.seed = seed;
+  CompressionSetup c = smallShellSetup(nv, seed);
   c.schedule = {0.01, 0.02, 0.04, 0.05, 0.07};
   c.sampleInterval = 0.0025;
   return c;
