@@ -6,7 +6,7 @@ find_library(NLOPT_LIBRARY NAMES nlopt REQUIRED)
 find_path(NLOPT_INCLUDE_DIR nlopt.hpp REQUIRED)
 
 file(GLOB MODELGAP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER MODELGAP_SOURCES EXCLUDE REGEX ".*/modelGapSynthetic\\.cpp$")
+list(FILTER MODELGAP_SOURCES EXCLUDE REGEX ".*/modelGap(Synthetic|ShellConvergence)\\.cpp$")
 add_library(modelGap SHARED ${MODELGAP_SOURCES})
 target_include_directories(modelGap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${NLOPT_INCLUDE_DIR})
 target_link_libraries(modelGap PUBLIC dpdCore ${NLOPT_LIBRARY} Threads::Threads)
@@ -19,3 +19,8 @@ add_executable(modelGapSynthetic ${CMAKE_CURRENT_SOURCE_DIR}/modelGapSynthetic.c
 target_link_libraries(modelGapSynthetic PRIVATE modelGap)
 target_compile_options(modelGapSynthetic PRIVATE -Wall -Wextra)
 install(TARGETS modelGapSynthetic RUNTIME DESTINATION linux64GccDPInt32Opt/bin)
+
+# The shell's resolution study (tutorials/modelGap/README.md)
+add_executable(modelGapShellConvergence ${CMAKE_CURRENT_SOURCE_DIR}/modelGapShellConvergence.cpp)
+target_link_libraries(modelGapShellConvergence PRIVATE modelGap)
+target_compile_options(modelGapShellConvergence PRIVATE -Wall -Wextra)

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 # RMS differences of the strain columns between successive tables of
-# shellConvergence.cpp (each resampled on the first one's times).
+# build/cmake/src/modelGap/modelGapShellConvergence (each resampled on the first one's times).
 import sys, math, bisect
 def load(f):
     rows=[list(map(float,l.split())) for l in open(f) if not l.startswith('#')]
