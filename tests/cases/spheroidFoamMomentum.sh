@@ -7,7 +7,9 @@
 # its shell vertices are massless markers); their sum must stay at its
 # initial value to the solvers' tolerance (1e-12 on p, 1e-14 on U: we ask
 # 1e-9 of the launch momentum), while the fluid takes up a good part of it
-# (so the test would see a coupling that does nothing). About 20 s.
+# (so the test would see a coupling that does nothing); and, for the
+# frictional coupling, its fluid-side stiffness K_f against the periodic
+# box's exact value. About 20 s.
 . "$(dirname "$0")/caseTestFunctions"
 
 check() {  # check <coupling> <min fraction transferred>
@@ -39,6 +41,28 @@ check() {  # check <coupling> <min fraction transferred>
     echo "$1: $(wc -l < momentum.dat) steps, fluid share of the momentum at the end $transferred, largest drift of the total $drift (of P0)"
     assertLess "$drift" 1e-9 "$1: relative drift of the total momentum"
     assertLess "$2" "$transferred" "$1: share of the launch momentum taken by the fluid"
+
+    # The frictional coupling's fluid-side stiffness K_f (immersedSpheroid::
+    # fluidDrag): in this fully periodic box of uniform cubes every cell has
+    # the same momentum-matrix diagonal 1/deltaT + 6 nu/h^2, so K_f must be
+    # M_f/deltaT (1 + 6 nu deltaT/h^2) to round-off (here 1 + 16.7: a K_f
+    # that ignored the viscous term, or counted the cyclic faces wrongly,
+    # would be off by O(1))
+    if [ "$1" = frictional ]
+    then
+        local line Kf MfDt nu dt L n
+        line=$(grep -m1 '^Fluid-side stiffness' log.spheroidFoam) || fail "no K_f line in the log"
+        Kf=$(echo "$line" | sed -n 's/.*all vertices together): \([^ ]*\) kg\/s.*/\1/p')
+        MfDt=$(echo "$line" | sed -n 's/.*M_f\/deltaT: \([^ ]*\) kg\/s.*/\1/p')
+        nu=$(foamDictionary -entry nu -value constant/transportProperties | awk '{ print $NF }')
+        dt=$(foamDictionary -entry deltaT -value system/controlDict)
+        n=$(foamDictionary -entry n -value system/blockMeshDict)
+        L=$(awk -v n="$n" 'BEGIN { print 120e-6/n }')
+        ratio=$(awk -v k="$Kf" -v m="$MfDt" -v nu="$nu" -v dt="$dt" -v h="$L" \
+            'BEGIN { e = k/(m*(1 + 6*nu*dt/(h*h))) - 1; print (e < 0 ? -e : e) }')
+        echo "$1: K_f = $Kf kg/s, M_f/deltaT = $MfDt kg/s, 1 + 6 nu deltaT/h^2 = $(awk -v nu="$nu" -v dt="$dt" -v h="$L" 'BEGIN { print 1 + 6*nu*dt/(h*h) }')"
+        assertLess "$ratio" 1e-9 "$1: K_f against M_f/deltaT (1 + 6 nu deltaT/h^2), relative error"
+    fi
     cd - >/dev/null
 }
 

@@ -1,4 +1,5 @@
 #include "immersedSpheroid.H"
+#include "surfaceFields.H"
 #include "spheroidEntryChecks.H"
 #include "checkEntries.H"
 #include "IOdictionary.H"
@@ -56,6 +57,14 @@ void Foam::immersedSpheroid::readControls()
             << exit(FatalIOError);
     }
     rho_ = getPositive(transport, "rho", "kg/m^3");
+
+    // nu [m2/s] of a Newtonian fluid: the frictional coupling's fluid-side
+    // bound (fluidDrag); other viscosity models use the inertial bound
+    nu_ = 0;
+    if (transport.get<word>("transportModel") == "Newtonian")
+    {
+        nu_ = dimensionedScalar("nu", dimViscosity, transport).value();
+    }
 
     const dictionary& dict = props_.dict();
     viscosityRatio_ = getPositiveOrDefault(dict, "viscosityRatio", 1, "");
@@ -217,17 +226,74 @@ Foam::tmp<Foam::pointField> Foam::immersedSpheroid::shellPoints() const
 }
 
 
-Foam::scalar Foam::immersedSpheroid::fluidMass() const
+Foam::scalar Foam::immersedSpheroid::collectiveResponse
+(
+    const scalarField& perCell
+) const
 {
-    // Spreading a unit force on every vertex and interpolating back gives,
-    // at vertex i, sum_j B_ij with B_ij = sum_c w_ic w_jc/(rho V_c): the
-    // velocity change per unit impulse when all vertices push together
+    // max_i sum_c w_ic r_c W_c, W = spread(1) = sum_j w_jc/V_c: at vertex
+    // i, the response when every vertex pushes with a unit force and cell c
+    // answers a force density with r_c
     const label nv = model_->numShell();
     scalarField W(mesh_.nCells(), Zero);
     stencil_->spread(scalarField(nv, 1.0), W);
+    W *= perCell;
     scalarField b;
     stencil_->interpolate(W, b);
-    return rho_/max(gMax(b), VSMALL);
+    return max(gMax(b), VSMALL);
+}
+
+
+Foam::scalar Foam::immersedSpheroid::fluidMass() const
+{
+    // rho over the response with r_c = 1 [1/m^3]: the inverse of the
+    // velocity change per unit impulse when all vertices push together
+    return rho_/collectiveResponse(scalarField(mesh_.nCells(), 1.0));
+}
+
+
+Foam::scalar Foam::immersedSpheroid::fluidDrag() const
+{
+    // As fluidMass, but per unit force over one fluid step: a force density
+    // f changes the cell velocity by f/(rho a_c) in a step, a_c the
+    // diagonal of the momentum matrix per unit volume,
+    //     a_c = 1/deltaT + nu sum_f |S_f| delta_f / V_c
+    // (Euler, the orthogonal part of the Laplacian): 1/deltaT alone when
+    // inertia dominates (then this is M_f/deltaT), nu/h^2 in Stokes flow,
+    // where the viscous term holds the velocity far more firmly. Internal
+    // and coupled faces only, so that every decomposition gives the same
+    // value (walls would only raise a_c: the bound stays on the safe side).
+    scalarField a(mesh_.nCells(), 1/deltaT_);
+    if (nu_ > 0)
+    {
+        const surfaceScalarField& dc = mesh_.deltaCoeffs();
+        const surfaceScalarField& magSf = mesh_.magSf();
+        const scalarField& V = mesh_.V();
+        const labelUList& own = mesh_.owner();
+        const labelUList& nei = mesh_.neighbour();
+        forAll(nei, facei)
+        {
+            const scalar c = nu_*magSf[facei]*dc[facei];
+            a[own[facei]] += c/V[own[facei]];
+            a[nei[facei]] += c/V[nei[facei]];
+        }
+        forAll(mesh_.boundary(), patchi)
+        {
+            const fvPatch& pp = mesh_.boundary()[patchi];
+            if (!pp.coupled())
+            {
+                continue;
+            }
+            const scalarField& pdc = dc.boundaryField()[patchi];
+            const scalarField& pSf = magSf.boundaryField()[patchi];
+            const labelUList& fc = pp.faceCells();
+            forAll(fc, i)
+            {
+                a[fc[i]] += nu_*pSf[i]*pdc[i]/V[fc[i]];
+            }
+        }
+    }
+    return rho_/collectiveResponse(1/a);
 }
 
 
@@ -323,7 +389,12 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
         << " kg, core particle mass " << params_.units.massToSI(params_.mass)
         << " kg" << nl;
 
-    spheroidCouplingContext ctx{params_, nv, deltaT_, Mf, props_.options().seed};
+    const scalar Kf = fluidDrag();
+    Info<< "Fluid-side stiffness of the coupling (force per velocity change"
+        << " in one fluid step, all vertices together): " << Kf << " kg/s"
+        << " (inertia alone, M_f/deltaT: " << Mf/deltaT_ << " kg/s)" << nl;
+
+    spheroidCouplingContext ctx{params_, nv, deltaT_, Mf, Kf, props_.options().seed};
     coupling_ = spheroidCoupling::New(dict.subOrEmptyDict("coupling"), ctx);
     Info<< "Coupling: " << coupling_->description().c_str() << nl;
 

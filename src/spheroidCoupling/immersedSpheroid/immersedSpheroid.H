@@ -130,6 +130,9 @@ class immersedSpheroid
         //- Fluid density [kg/m3] and time step [s]
         scalar rho_, deltaT_;
 
+        //- Kinematic viscosity [m2/s] (Newtonian; 0 otherwise)
+        scalar nu_;
+
         //- DPD sub-steps per fluid step
         label nSub_;
 
@@ -186,8 +189,16 @@ class immersedSpheroid
         //- Shell vertex positions [m]
         tmp<pointField> shellPoints() const;
 
+        //- Largest response at a vertex when all vertices push with a unit
+        //  force and each cell answers a force density with perCell
+        scalar collectiveResponse(const scalarField& perCell) const;
+
         //- The fluid mass a vertex drags, smallest over the vertices [kg]
         scalar fluidMass() const;
+
+        //- The force per unit velocity change over one fluid step, the
+        //  smallest over the vertices [kg/s] (inertia and viscosity)
+        scalar fluidDrag() const;
 
         //- The state now
         spheroidState currentState() const;

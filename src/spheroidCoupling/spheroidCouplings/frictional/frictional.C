@@ -90,22 +90,22 @@ Foam::spheroidCouplings::frictional::frictional
             << " drag is unstable. Lower zeta, or raise nSubSteps"
             << exit(FatalIOError);
     }
-    const scalar S = zetaSI*ctx.deltaT/ctx.fluidMass;
+    const scalar S = zetaSI/ctx.fluidDrag;
     if (S > 1)
     {
         WarningInFunction
-            << "Fluid-side coupling number zeta deltaT/M_f = " << S << " > 1"
-            << " (zeta = " << zetaSI << " kg/s, deltaT = " << ctx.deltaT
-            << " s, M_f = " << ctx.fluidMass << " kg): with the fluid velocity"
-            << " held over the step the coupling may oscillate and blow up."
-            << " Lower deltaT or zeta (or use type ibm)" << endl;
+            << "Fluid-side coupling number zeta/K_f = " << S << " > 1"
+            << " (zeta = " << zetaSI << " kg/s, K_f = " << ctx.fluidDrag
+            << " kg/s, deltaT = " << ctx.deltaT << " s): with the fluid"
+            << " velocity held over the step the coupling may oscillate and"
+            << " blow up. Lower zeta (or use type ibm)" << endl;
     }
 
     zeta_ = units_.frictionToModel(zetaSI);
     sigma_ = noise_ ? std::sqrt(2*zeta_*kBT_/dt_) : 0;
 
     Info<< "frictional coupling: zeta = " << zetaSI << " kg/s, m/zeta = "
-        << tau << " s = " << tau/dtSI << " DPD steps, zeta deltaT/M_f = "
+        << tau << " s = " << tau/dtSI << " DPD steps, zeta/K_f = "
         << S << ", thermal noise " << (noise_ ? "on" : "off") << nl;
 }
 

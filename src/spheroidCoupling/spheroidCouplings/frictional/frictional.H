@@ -27,13 +27,25 @@ Description
     limits, checked at start-up:
     - particle side: relaxation time tau = m/zeta >= 2 dt_dpd (FatalIOError
       below; the default keeps 10 dt_dpd);
-    - fluid side (u is held over the fluid step): zeta deltaT/M_f <~ 1, M_f
-      the fluid mass one vertex drags when all vertices move together
-      (immersedSpheroid computes it); a Warning above 1.
+    - fluid side (u is held over the fluid step): zeta/K_f < 1, K_f the
+      force per unit change of the fluid velocity at the vertices in one
+      pass of the momentum equation when all vertices push together
+      (immersedSpheroid::fluidDrag): M_f/deltaT where inertia dominates
+      (M_f the fluid mass a vertex drags), ~ M_f nu/h^2, far larger, in
+      Stokes flow, where the viscous term of the momentum matrix holds the
+      velocity; a Warning above 1. K_f is a guide, not a proof: the
+      pressure correctors spread the response further. Measured, PISO
+      without momentum predictor, 4 correctors, deltaT = 2 ms:
+      spheroidConstriction -test mesh (h = 48 um), zeta = 3e-8 kg/s
+      (zeta deltaT/M_f = 4.3, zeta/K_f = 0.44) stable through the whole
+      passage, 1e-7 (zeta/K_f = 1.5) unstable in 25 steps.
 
-    Default zeta = min(m/(10 dt_dpd), 0.5 M_f/deltaT): the stiffest
-    coupling both limits allow. It is saved in the state, so a restart uses
-    the same value.
+    Default zeta = min(m/(10 dt_dpd), 0.5 M_f/deltaT): the inertial
+    bound, stable whatever the solver settings, but in Stokes flow (nu
+    deltaT/h^2 >> 1) it is far below K_f and the membrane lets the fluid
+    through at F/(N zeta): set zeta there (spheroidConstriction does). It
+    is saved in the state, so a restart uses the same value. The default
+    depends on the mesh: a mesh study sets zeta itself.
 
     Reference:
     \verbatim

@@ -73,6 +73,11 @@ struct spheroidCouplingContext
     //  together [kg] (rho / interpolate(spread(1)), see immersedSpheroid)
     scalar fluidMass;
 
+    //- Smallest force per unit velocity change of the fluid over one fluid
+    //  step when all vertices push together [kg/s]: M_f/deltaT where
+    //  inertia dominates, larger where viscosity does (see immersedSpheroid)
+    scalar fluidDrag;
+
     //- Random seed
     std::uint64_t seed;
 };
