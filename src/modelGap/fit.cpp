@@ -14,6 +14,13 @@ namespace modelGap {
 double bic(double chi2, int k, int n) { return chi2 + k * std::log(static_cast<double>(n)); }
 double aic(double chi2, int k) { return chi2 + 2.0 * k; }
 
+double overdispersion(const std::vector<double>& chi2, const std::vector<int>& k, int n) {
+  double c = std::numeric_limits<double>::infinity();
+  for (size_t j = 0; j < chi2.size() && j < k.size(); ++j)
+    if (n - k[j] > 0 && std::isfinite(chi2[j])) c = std::min(c, chi2[j] / (n - k[j]));
+  return std::isfinite(c) ? std::max(1.0, c) : 1.0;
+}
+
 Evaluation evaluate(const Observations& obs, const ModelFunction& model,
                     const std::vector<FreeParameter>& params, const std::vector<double>& values,
                     const ModelVariant& base, double maxOffset) {

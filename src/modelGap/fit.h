@@ -87,6 +87,14 @@ void fitUncertainties(const Observations& obs, const ModelFunction& model,
 double bic(double chi2, int k, int n);
 double aic(double chi2, int k);
 
+// The same with overdispersion (quasi-likelihood, QAIC/QBIC: Burnham &
+// Anderson 2002, sec. 6.5): when even the best model leaves a residual
+// beyond the noise (chi2/dof = c > 1: a systematic model error, e.g. the
+// shell's own discretisation against finer data), chi2 differences are
+// worth 1/c of their face value. c = max(1, min over the models of
+// chi2/(n - k)); bic(chi2/c, k, n), aic(chi2/c, k).
+double overdispersion(const std::vector<double>& chi2, const std::vector<int>& k, int n);
+
 }  // namespace modelGap
 
 #endif

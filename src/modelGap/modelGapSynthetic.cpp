@@ -8,6 +8,13 @@
 //   modelGapSynthetic hidden <effect|none> [options]   generate + run +
 //       check: exit 0 if the hidden effect is named (none: nothing named)
 //       and the gap shrinks by at least half
+//   modelGapSynthetic degrade <spheroid.dat> <data.dat> [options]   a
+//       spheroidFoam run's postProcessing/spheroid/<t>/spheroid.dat made
+//       into "measured" data as generate does (noise, clock offset; the
+//       columns strain, segmentStrain<k>, projectedArea and centroidZ, the
+//       position of the passage's phases, with 2 um of noise): the
+//       paper's situation of
+//       tutorials/modelGap/paper
 //   modelGapSynthetic decompose <effect|none> [options]   where the
 //       after-fit residual comes from: noise, the data's seed, the coarse
 //       shell with and without the correction at the TRUE parameters
@@ -34,6 +41,7 @@
 #include "effects.h"
 #include "report.h"
 #include "series.h"
+#include "spheroidDat.h"
 #include "synthetic.h"
 #include "workflow.h"
 
@@ -146,6 +154,29 @@ int decompose(const std::string& what, std::map<std::string, std::string>& o) {
   return 0;
 }
 
+// A flow run's spheroid.dat as measured data (degrade mode): noise of
+// -noise x the strain range (syntheticDataFrom), the clock shifted by
+// -offset, noise seed -seed + 1000
+int degrade(const std::string& dat, const std::string& out, std::map<std::string, std::string>& o) {
+  const Series s = readSpheroidDat(dat);
+  int numPoints = 0;
+  while (s.find("segmentStrain" + std::to_string(numPoints)) >= 0) ++numPoints;
+  SyntheticOptions so;
+  so.noiseFraction = std::stod(o["noise"]);
+  so.clockOffset = std::stod(o["offset"]);
+  so.noiseSeed = std::stoull(o["seed"]) + 1000;
+  so.positionNoise = 2e-6;  // a pixel of a 2 um/pixel camera
+  so.columns = {"strain"};
+  for (int k = 0; k < numPoints; ++k) so.columns.push_back("segmentStrain" + std::to_string(k));
+  so.columns.push_back("projectedArea");
+  so.columns.push_back("centroidZ");
+  const DataTable t = syntheticDataFrom(s, numPoints, so);
+  writeDataTable(out, t, "flow-through-constriction data of spheroidFoam (" + dat + "), noise " +
+                             o["noise"] + " of the strain range, clock offset " + o["offset"] + " s");
+  std::cout << "wrote " << out << ": " << t.numRows() << " rows\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -162,8 +193,8 @@ int main(int argc, char** argv) {
                                           {"maxEvaluations", "40"}};
   int a = 3;
   std::string out;
-  if (mode == "generate") {
-    if (argc < 4) { std::cerr << "generate: need <effect> <data.dat>\n"; return 2; }
+  if (mode == "generate" || mode == "degrade") {
+    if (argc < 4) { std::cerr << mode << ": need <" << (mode == "generate" ? "effect" : "spheroid.dat") << "> <data.dat>\n"; return 2; }
     out = argv[3];
     a = 4;
   }
@@ -177,6 +208,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (mode == "decompose") return decompose(what, o);
+    if (mode == "degrade") return degrade(what, out, o);
     DataTable data;
     std::vector<double> knownSigma;  // per data column (hidden, generate)
     const std::uint64_t seed = std::stoull(o["seed"]);

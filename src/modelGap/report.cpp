@@ -85,7 +85,9 @@ void writeReport(const std::string& dir, const Observations& obs, const Workflow
       if (s.phase == "all")
         md << "| " << s.column << " | " << fmt(s.rmse) << " | " << fmt(s.gap) << " | " << fmt(s.z) << " | "
            << (s.significant ? "**yes**" : "no") << " |\n";
-    md << "\n### Ranking\n\nRecalibrated model: chi2 " << fmt(rr.calibrated.chi2, 6) << ", k = " << rr.kCalibrated
+    md << "\n### Ranking\n\nOverdispersion c = " << fmt(rr.overdispersion, 3)
+       << " (the best model's chi2/dof, at least 1; every chi2 is divided by it before BIC and AIC).\n\n"
+       << "Recalibrated model: chi2 " << fmt(rr.calibrated.chi2, 6) << ", k = " << rr.kCalibrated
        << ", BIC " << fmt(rr.bicCalibrated, 6);
     for (size_t j = 0; j < rr.calibrated.values.size() && j < opt.calibration.size(); ++j)
       md << "; " << opt.calibration[j].name << " = " << fmt(rr.calibrated.values[j]) << " +- "
@@ -101,12 +103,15 @@ void writeReport(const std::string& dir, const Observations& obs, const Workflow
         for (size_t q = 0; q < c.parameters.size() && q < c.fit.values.size(); ++q)
           md << c.parameters[q].name << " = " << fmt(c.fit.values[q]) << " +- "
              << fmt(q < c.fit.sigmas.size() ? c.fit.sigmas[q] : 0.0) << " " << c.parameters[q].unit << "<br>";
+        md << "clock offset " << fmt(c.fit.offset * 1e3) << " ms";
         md << " | " << c.fit.evaluations << " | ";
       } else {
         md << " | | | | | ";
       }
       md << c.message << " |\n";
     }
+    md << "\nAn uncertainty +- inf: the misfit's curvature there is not positive definite (a "
+          "parameter at its bound, or the misfit flat or not smooth in it; fit.h).\n";
     md << "\nExpected signatures:\n\n";
     for (const CandidateResult& c : rr.ranking) md << "- " << c.effect.name << ": " << c.effect.signature << "\n";
     md << "\n### Gap before and after (mean over observables, phase \"all\")\n\n"

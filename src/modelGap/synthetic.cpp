@@ -6,6 +6,21 @@
 
 namespace modelGap {
 
+namespace {
+// The unit a synthetic column is written in (dataTable.h reads it back)
+std::string unitOf(const std::string& column) {
+  Dimension d = Dimension::Strain;
+  columnDimension(column, d);
+  switch (d) {
+    case Dimension::Length: return "um";
+    case Dimension::Area: return "um2";
+    case Dimension::Volume: return "um3";
+    case Dimension::Time: return "s";
+    default: return "-";
+  }
+}
+}  // namespace
+
 CompressionSetup smallShellSetup(int nv, std::uint64_t seed) {
   CompressionSetup s;
   s.physical.diameter = 80e-6;
@@ -48,13 +63,17 @@ DataTable syntheticDataFrom(const Series& s, int numPoints, const SyntheticOptio
     const std::vector<double>& y = s.values[k];
     const bool isStrain = cols[c].find("train") != std::string::npos;
     const auto m2 = std::minmax_element(y.begin(), y.end());
-    const double sigma = opt.noiseFraction * (isStrain ? strainRange : *m2.second - *m2.first);
+    Dimension d = Dimension::Strain;
+    const bool isPosition = columnDimension(cols[c], d) && d == Dimension::Length;
+    const double sigma = isPosition && opt.positionNoise >= 0
+                             ? opt.positionNoise
+                             : opt.noiseFraction * (isStrain ? strainRange : *m2.second - *m2.first);
     if (sigmaOut) sigmaOut->push_back(sigma);
     std::vector<double> v(y.size());
     for (size_t i = 0; i < y.size(); ++i)
       v[i] = y[i] + sigma * rng.gaussian(static_cast<int>(i), static_cast<int>(c));
     t.names.push_back(cols[c]);
-    t.units.push_back(cols[c] == "projectedArea" ? "um2" : "-");
+    t.units.push_back(unitOf(cols[c]));
     t.cols.push_back(v);
   }
   return t;

@@ -27,6 +27,9 @@ struct SyntheticOptions {
   double noiseFraction = 0.02;
   double clockOffset = 0.004;   // [s]
   std::uint64_t noiseSeed = 7;
+  // [m] noise of the position columns (the camera's tracking of the
+  // centroid, about a pixel); < 0: noiseFraction x the column's range
+  double positionNoise = -1;
   std::vector<std::string> columns = {};  // empty: strain, segmentStrain*, projectedArea
 };
 

@@ -353,17 +353,11 @@ WorkflowResult runWorkflow(const Observations& obsIn, const CompressionSetup& se
         fo.uncertainties = false;  // for the leaders only, below
         rr.ranking[j] = runCandidate(obs, shells, base, cal, rr.calibrated.values, catalogue[j],
                                      rr.calibrated, fo, corrCalibrated, opt.fineEvaluations);
-        CandidateResult& c = rr.ranking[j];
-        if (c.status == "ok") {
-          c.bic = bic(c.fit.chi2, c.k, n);
-          c.aic = aic(c.fit.chi2, c.k);
-          c.deltaBic = rr.bicCalibrated - c.bic;
-          c.deltaAic = rr.aicCalibrated - c.aic;
-        }
+        const CandidateResult& c = rr.ranking[j];
         if (opt.verbose) {
           std::lock_guard<std::mutex> lock(io);
           std::cout << "modelGap:   " << c.effect.name << ": " << c.status;
-          if (c.status == "ok") std::cout << ", dBIC " << c.deltaBic << ", " << c.fit.evaluations << " runs";
+          if (c.status == "ok") std::cout << ", chi2 " << c.fit.chi2 << ", " << c.fit.evaluations << " runs";
           if (!c.message.empty()) std::cout << " (" << c.message << ")";
           std::cout << std::endl;
         }
@@ -372,6 +366,30 @@ WorkflowResult runWorkflow(const Observations& obsIn, const CompressionSetup& se
     std::vector<std::thread> pool;
     for (int t = 0; t < std::max(1, opt.threads); ++t) pool.emplace_back(worker);
     for (std::thread& t : pool) t.join();
+    // Scores, with the overdispersion of the best-fitting model (fit.h)
+    {
+      std::vector<double> chi2{rr.calibrated.chi2};
+      std::vector<int> ks{rr.kCalibrated};
+      for (const CandidateResult& c : rr.ranking)
+        if (c.status == "ok") chi2.push_back(c.fit.chi2), ks.push_back(c.k);
+      rr.overdispersion = overdispersion(chi2, ks, n);
+      const double q = rr.overdispersion;
+      rr.bicCalibrated = bic(rr.calibrated.chi2 / q, rr.kCalibrated, n);
+      rr.aicCalibrated = aic(rr.calibrated.chi2 / q, rr.kCalibrated);
+      for (CandidateResult& c : rr.ranking) {
+        if (c.status != "ok") continue;
+        c.bic = bic(c.fit.chi2 / q, c.k, n);
+        c.aic = aic(c.fit.chi2 / q, c.k);
+        c.deltaBic = rr.bicCalibrated - c.bic;
+        c.deltaAic = rr.aicCalibrated - c.aic;
+      }
+      if (opt.verbose) {
+        std::cout << "modelGap: overdispersion c = " << q << " (the best model's chi2/dof, at least 1)";
+        for (const CandidateResult& c : rr.ranking)
+          if (c.status == "ok") std::cout << "; " << c.effect.name << " dBIC " << c.deltaBic;
+        std::cout << std::endl;
+      }
+    }
     std::stable_sort(rr.ranking.begin(), rr.ranking.end(), [](const CandidateResult& a, const CandidateResult& b) {
       const bool oa = a.status == "ok", ob = b.status == "ok";
       if (oa != ob) return oa;

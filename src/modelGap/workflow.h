@@ -13,6 +13,18 @@
 // is significant somewhere (gapAnalysis.h: z > 3 in a phase); otherwise
 // "no significant missing effect". The runner-up and its distance are
 // reported. AIC is reported alongside.
+// Overdispersion: when even the best-fitting model (calibrated or any
+// candidate) has chi2/dof = c > 1, every chi2 is divided by c before the
+// scores (quasi-likelihood QBIC, fit.h): the residual is then not only the
+// noise, and its systematic part must not be credited to an effect.
+// Measured: data from a 1282-vertex shell with NO hidden effect (the
+// workflow's fine shell has 642) leave c = 3.0, and at face value bending
+// rigidity x 0.99 was "found" with dBIC 18.8; with c, 1.7 (none named).
+// Not enough on every seed: seed 32 of the same data keeps dBIC 13.5 for
+// bending x 0.98 (c = 2.5): the fine shell's discretisation error looks
+// like a small change of bending rigidity (open, tutorials/modelGap/
+// README.md). Where the right effect fits the data to their noise, c =
+// 1.00-1.04 and nothing changes.
 //
 // Each candidate's fit starts from the better of two points: the effect
 // off (the recalibrated model) and the effect at its nominal strength.
@@ -107,6 +119,7 @@ struct RoundResult {
   FitResult calibrated;                // existing parameters refitted
   int kCalibrated = 0;
   double bicCalibrated = 0, aicCalibrated = 0;
+  double overdispersion = 1;           // c of the scores (fit.h), >= 1
   std::vector<CandidateResult> ranking;  // best first; failed/unavailable last
   int named = -1;                      // index in ranking, -1 = none
   std::string verdict;

@@ -4,7 +4,8 @@
 # data file with an unknown column, a missing column, an unknown unit,
 # time that does not increase, a NaN, an empty row; an effect whose bounds
 # exclude its default; an unknown effect type; a misspelt dictionary entry;
-# a negative fineEvaluations.
+# a negative fineEvaluations; phases from a column the data lack, or from
+# thresholds that do not increase.
 # Each run stops before the first model run (seconds).
 . "$(dirname "$0")/caseTestFunctions"
 
@@ -59,3 +60,9 @@ expectFailure "misspelt entry" system/modelGapDict 's/^bicThreshold/bicTreshold/
     "bicTreshold"
 expectFailure "negative fineEvaluations" system/modelGapDict 's/^fineEvaluations .*;/fineEvaluations -3;/' \
     "fineEvaluations" "must be >= 0"
+expectFailure "phases from a missing column" system/modelGapDict \
+    's/^rounds .*/&\nphases { column centroidZ; thresholds (1e-3 2e-3); names (approach entry inside); }/' \
+    "phases" "has no column 'centroidZ'"
+expectFailure "phase thresholds not increasing" system/modelGapDict \
+    's/^rounds .*/&\nphases { column projectedArea; thresholds (2e-9 1e-9); names (approach entry inside); }/' \
+    "thresholds" "must increase"

@@ -124,3 +124,21 @@ TEST(modelGapFit, ExtraParameterWithoutSignalIsNotSelected) {
   EXPECT_GT(bic(base.chi2, 2, o.numSamples()) - bic(more.chi2, 3, o.numSamples()), 10.0);
 }
 
+
+// Quasi-likelihood scores (fit.h): c is the best model's chi2/dof, never
+// below 1; dividing the chi2 of data whose residual is 3 x the noise by
+// c = 3 gives back the scores of the same models on data at the noise.
+TEST(modelGapFit, OverdispersionIsTheBestModelsChi2PerDof) {
+  EXPECT_NEAR(overdispersion({300, 290, 500}, {2, 3, 3}, 100), 290.0 / 97, 1e-12);
+  EXPECT_DOUBLE_EQ(overdispersion({90, 80}, {2, 3}, 100), 1.0);  // at the noise: 1
+  EXPECT_DOUBLE_EQ(overdispersion({}, {}, 100), 1.0);
+  const int n = 1000;
+  const double base = 1000, cand = 980;  // a gain of 20 at the noise
+  const double c = overdispersion({3 * base, 3 * cand}, {2, 3}, n);
+  const double atNoise = bic(base, 2, n) - bic(cand, 3, n);
+  const double scaled = bic(3 * base / c, 2, n) - bic(3 * cand / c, 3, n);
+  EXPECT_NEAR(c, 3 * cand / (n - 3), 1e-12);
+  EXPECT_NEAR(scaled, 3 * (base - cand) / c - std::log(double(n)), 1e-9);
+  EXPECT_LT(scaled, bic(3 * base, 2, n) - bic(3 * cand, 3, n));  // less than at face value
+  EXPECT_NEAR(scaled, atNoise, 0.1 * std::abs(atNoise) + 0.5);   // c = 2.94: near the noise's
+}

@@ -10,8 +10,9 @@ Description
     (default lower upper) triple and an optional nominal value; e.g.
     \verbatim
     membraneViscosity { type membraneViscosity; factor (1 0.3 10); nominal 4; }
-    fluidForces { type fluidForces; case "../spheroidConstriction"; command "./Allrun"; }
+    fluidForces { type fluidForces; case "flowModel"; command "./Allrun"; }
     \endverbatim
+    (case: absolute, or relative to this case).
 \*---------------------------------------------------------------------------*/
 
 namespace

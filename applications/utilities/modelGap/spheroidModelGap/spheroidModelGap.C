@@ -30,7 +30,7 @@ Description
     kept as spheroidProperties.orig).
 
 Usage
-    \b spheroidModelGap [-apply] [-dict system/modelGapDict]
+    \b spheroidModelGap [-apply] [-dict system/modelGapDict] [-noFlowRuns]
 
     system/modelGapDict:
     \table
@@ -48,7 +48,22 @@ Usage
         modelErrorVertices | fine shell: the correction and the final fit (0: off) | no | 0
         fineEvaluations | runs of the fine shell per fit       | no  | 12
         catalogue    | sub-dictionary of effects (readModelGapDict.H) | yes |
+        phases       | { column thresholds names } phases from a position column of the data | no | from the schedule
     \endtable
+
+    Phases: by default those of the load schedule (approach, loading, hold,
+    release, recovery). For data of a passage through a constriction, from
+    the data's own position column instead (gapAnalysis.h,
+    phasesFromPosition: phase k from the first frame at or past
+    threshold k-1), e.g.
+    \verbatim
+    phases
+    {
+        column      centroidZ;                      // a data column
+        thresholds  (1.231e-3 1.655e-3 2.212e-3);   // [m], increasing
+        names       (approach entry inside exit);   // one more than thresholds
+    }
+    \endverbatim
 
 \*---------------------------------------------------------------------------*/
 
@@ -82,6 +97,11 @@ int main(int argc, char *argv[])
     argList::noParallel();
     argList::addBoolOption("apply", "replace constant/spheroidProperties");
     argList::addOption("dict", "file", "alternative to system/modelGapDict");
+    argList::addBoolOption
+    (
+        "noFlowRuns",
+        "read the fluidForces cases' existing results, do not run their commands"
+    );
 
     #include "setRootCase.H"
     #include "createTime.H"
@@ -132,7 +152,7 @@ int main(int argc, char *argv[])
             "data", "observables", "calibrate", "schedule", "sampleInterval",
             "bicThreshold", "rounds", "threads", "maxOffset",
             "maxEvaluations", "modelErrorVertices", "fineEvaluations",
-            "catalogue"
+            "catalogue", "phases"
         })
     );
     const dictionary& sch = gapDict.subDict("schedule");
@@ -180,6 +200,13 @@ int main(int argc, char *argv[])
                 << exit(FatalIOError);
         }
         opt.catalogue.push_back(readEffect(e.dict()));
+        // A flow case relative to this case, as the other paths are
+        std::string& caseDir = opt.catalogue.back().caseDir;
+        if (!caseDir.empty() && !fileName(caseDir).isAbsolute())
+        {
+            caseDir = runTime.path()/caseDir;
+        }
+        if (args.found("noFlowRuns")) opt.catalogue.back().command.clear();
     }
     opt.bicThreshold = gapDict.getOrDefault<scalar>("bicThreshold", 10);
     opt.maxEffects = gapDict.getOrDefault<label>("rounds", 1);
@@ -212,6 +239,7 @@ int main(int argc, char *argv[])
         (
             t, names, modelGap::compressionColumns(setup.numPoints)
         );
+        #include "readPhases.H"
     }
     catch (const modelGap::DataError& err)
     {
