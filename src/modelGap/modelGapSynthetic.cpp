@@ -181,7 +181,7 @@ int degrade(const std::string& dat, const std::string& out, std::map<std::string
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::cerr << "usage: modelGapSynthetic generate|run|hidden <effect|none|data> [...]\n";
+    std::cerr << "usage: modelGapSynthetic generate|run|hidden|decompose|degrade <effect|none|data> [...]\n";
     return 2;
   }
   const std::string mode = argv[1], what = argv[2];

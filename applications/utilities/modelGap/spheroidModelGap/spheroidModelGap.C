@@ -60,7 +60,7 @@ Usage
     phases
     {
         column      centroidZ;                      // a data column
-        thresholds  (1.231e-3 1.655e-3 2.212e-3);   // [m], increasing
+        thresholds  (1.257e-3 1.607e-3 2.193e-3);   // [m], increasing
         names       (approach entry inside exit);   // one more than thresholds
     }
     \endverbatim
