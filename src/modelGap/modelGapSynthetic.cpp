@@ -12,7 +12,8 @@
 //       spheroidFoam run's postProcessing/spheroid/<t>/spheroid.dat made
 //       into "measured" data as generate does (noise, clock offset; the
 //       columns strain, segmentStrain<k>, projectedArea and centroidZ, the
-//       position of the passage's phases, with 2 um of noise): the
+//       position of the passage's phases, with -positionNoise [m] of
+//       noise, default 2e-6: a pixel of a 2 um/pixel camera): the
 //       paper's situation of
 //       tutorials/modelGap/paper
 //   modelGapSynthetic decompose <effect|none> [options]   where the
@@ -165,7 +166,7 @@ int degrade(const std::string& dat, const std::string& out, std::map<std::string
   so.noiseFraction = std::stod(o["noise"]);
   so.clockOffset = std::stod(o["offset"]);
   so.noiseSeed = std::stoull(o["seed"]) + 1000;
-  so.positionNoise = 2e-6;  // a pixel of a 2 um/pixel camera
+  so.positionNoise = std::stod(o["positionNoise"]);
   so.columns = {"strain"};
   for (int k = 0; k < numPoints; ++k) so.columns.push_back("segmentStrain" + std::to_string(k));
   so.columns.push_back("projectedArea");
@@ -190,7 +191,8 @@ int main(int argc, char** argv) {
                                           {"modelVertices", "162"}, {"threads", "2"},
                                           {"rounds", "1"},         {"report", ""},
                                           {"modelErrorVertices", "642"}, {"fineEvaluations", "12"},
-                                          {"maxEvaluations", "40"}};
+                                          {"maxEvaluations", "40"},
+                                          {"positionNoise", "2e-6"}};
   int a = 3;
   std::string out;
   if (mode == "generate" || mode == "degrade") {

@@ -25,8 +25,7 @@ grep -q "missing effect: fluidForces" $log \
     || fail "fluidForces not named: $(grep -m1 'round 1 (' $log)"
 pass "fluidForces named: $(grep -m1 'round 1 (' $log | sed 's/.*: missing/missing/')"
 
-# gap (RMSE beyond noise, mean over observables): as given A, recalibrated B, after C
-read -r before after <<< "$(sed -n 's/.*gap (RMSE beyond noise.*recalibrated \([^,]*\), after \(.*\)$/\1 \2/p' $log | head -1)"
+read -r before after <<< "$(modelGapGaps $log)"
 assertLess "$after" "$(awk -v b="$before" 'BEGIN { print 0.5*b }')" \
     "gap beyond the noise after (recalibrated $before)"
 

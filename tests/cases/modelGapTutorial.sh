@@ -15,7 +15,7 @@ log=log.spheroidModelGap
 grep -q "missing effect: adhesion" $log \
     || fail "adhesion not named: $(grep -m1 'round 1 (' $log)"
 pass "adhesion named: $(grep -m1 'round 1 (' $log | sed 's/.*: missing/missing/')"
-read -r before after <<< "$(sed -n 's/.*gap (RMSE beyond noise.*recalibrated \([^,]*\), after \(.*\)$/\1 \2/p' $log | head -1)"
+read -r before after <<< "$(modelGapGaps $log)"
 assertLess "$after" "$(awk -v b="$before" 'BEGIN { print 0.5*b }')" \
     "gap beyond the noise after (recalibrated $before)"
 [ -f modelGap/report.md ] && [ -f modelGap/constant/spheroidProperties ] \

@@ -17,8 +17,8 @@ gtest_discover_tests(modelGapTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 # seeds each, at 2 % and at 5 % noise, and the no-effect case on three
 # seeds at 1, 2 and 5 % (effect:seed:noise:dataVertices), with fewer runs
 # per fit than the tutorial (24 surrogate + 8 fine-shell runs). Each test
-# uses 2 threads (PROCESSORS 2): 44 s of wall time each on 2 free cores,
-# the 13 about 9.5 min, inside issue 7's 10 minutes (so data from the
+# uses 2 threads (PROCESSORS 2): 39-44 s of wall time each on 2 free
+# cores, the 13 8.4 min in the CI rehearsal, inside issue 7's 10 minutes (so data from the
 # 1282-vertex shell, tutorials/modelGap/README.md, are not among them).
 # Always registered (the former option MODELGAP_HIDDEN_TESTS is gone, so a
 # cached OFF cannot hide them); `ctest -LE hidden` leaves them out.

@@ -16,9 +16,10 @@ using namespace modelGap;
 namespace {
 
 // A spheroid.dat of n rows: the centroid moves at 1 mm/s along Z, the mean
-// strain is a bump, segment 3 is twice it, the projected area constant
+// strain is a bump, segment 3 is twice it, the projected area constant.
+// One file per n: CTest runs these tests as separate processes, at once.
 std::string writeSpheroidDat(int n) {
-  const std::string f = std::string(MODELGAP_TEST_DIR) + "/flow-spheroid.dat";
+  const std::string f = std::string(MODELGAP_TEST_DIR) + "/flow-spheroid-" + std::to_string(n) + ".dat";
   std::ofstream out(f);
   out << "# spheroid.dat: test\n# column 1: time [s]\n# column 2: centroidZ [m]\n"
       << "# column 3: meanStrain [-]  (mean of the segment strains)\n"
@@ -52,7 +53,7 @@ TEST(modelGapFlowData, DegradedDataCarryTheStatedNoiseAndOffset) {
   o.columns = {"strain", "segmentStrain3", "projectedArea", "centroidZ"};
   std::vector<double> sigma;
   const DataTable t = syntheticDataFrom(s, 10, o, &sigma);
-  const std::string f = std::string(MODELGAP_TEST_DIR) + "/flow-measured.dat";
+  const std::string f = std::string(MODELGAP_TEST_DIR) + "/flow-measured-" + std::to_string(n) + ".dat";
   writeDataTable(f, t, "test");
   const DataTable r = readDataTable(f);  // units as written (um, um2), back in SI
   ASSERT_EQ(r.numRows(), n);
