@@ -14,11 +14,19 @@ namespace modelGap {
 double bic(double chi2, int k, int n) { return chi2 + k * std::log(static_cast<double>(n)); }
 double aic(double chi2, int k) { return chi2 + 2.0 * k; }
 
-double overdispersion(const std::vector<double>& chi2, const std::vector<int>& k, int n) {
-  double c = std::numeric_limits<double>::infinity();
+int bestFittingModel(const std::vector<double>& chi2, const std::vector<int>& k, int n) {
+  int best = -1;
   for (size_t j = 0; j < chi2.size() && j < k.size(); ++j)
-    if (n - k[j] > 0 && std::isfinite(chi2[j])) c = std::min(c, chi2[j] / (n - k[j]));
-  return std::isfinite(c) ? std::max(1.0, c) : 1.0;
+    if (n - k[j] > 0 && std::isfinite(chi2[j]) &&
+        (best < 0 || chi2[j] / (n - k[j]) < chi2[best] / (n - k[best])))
+      best = static_cast<int>(j);
+  return best;
+}
+
+double overdispersion(const std::vector<double>& chi2, const std::vector<int>& k, int n,
+                      double correlationTime) {
+  const int j = bestFittingModel(chi2, k, n);
+  return j < 0 ? 1.0 : std::max(1.0, correlationTime * chi2[j] / (n - k[j]));
 }
 
 Evaluation evaluate(const Observations& obs, const ModelFunction& model,
@@ -180,7 +188,7 @@ void fitUncertainties(const Observations& obs, const ModelFunction& model,
   if (llt.info() != Eigen::Success) return;
   Eigen::MatrixXd C = 2.0 * llt.solve(Eigen::MatrixXd::Identity(k, k));
   const int dof = std::max(1, obs.numSamples() - static_cast<int>(k) - 1);
-  const double scale = std::max(1.0, r.chi2 / dof);
+  const double scale = std::max(1.0, opt.correlationTime * r.chi2 / dof);
   for (size_t j = 0; j < k; ++j) {
     if (!(C(j, j) > 0)) continue;
     // dtheta/du at the fit

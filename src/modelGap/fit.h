@@ -20,8 +20,9 @@
 //
 // Uncertainties: H = the Hessian of chi2 in u by central differences (step
 // h = 0.03, moved inside the bounds), covariance C_u = 2 H^-1 (chi2 = -2 ln
-// likelihood + const for Gaussian noise), scaled by chi2_min / dof when
-// that exceeds 1 (the residual is not only noise: the usual inflation), and
+// likelihood + const for Gaussian noise), scaled by tau chi2_min / dof when
+// that exceeds 1 (the residual is not only noise: the usual inflation, with
+// the residual's correlation time tau, FitOptions, as in overdispersion()), and
 // mapped to the parameters by their du/dtheta. A non-positive-definite H
 // (a parameter at its bound, or flat) gives an infinite uncertainty.
 #ifndef MODELGAP_FIT_H
@@ -45,6 +46,7 @@ struct FitOptions {
   double hessianStep = 0.03;
   double initialStep = 0.15;       // BOBYQA's first step (unit coordinates)
   double fineInitialStep = 0.05;   // the same for the fine-shell stage (workflow.h)
+  double correlationTime = 1;      // of the residual: the covariance scale is max(1, tau chi2/dof)
 };
 
 struct FitResult {
@@ -91,9 +93,19 @@ double aic(double chi2, int k);
 // Anderson 2002, sec. 6.5): when even the best model leaves a residual
 // beyond the noise (chi2/dof = c > 1: a systematic model error, e.g. the
 // shell's own discretisation against finer data), chi2 differences are
-// worth 1/c of their face value. c = max(1, min over the models of
-// chi2/(n - k)); bic(chi2/c, k, n), aic(chi2/c, k).
-double overdispersion(const std::vector<double>& chi2, const std::vector<int>& k, int n);
+// worth 1/c of their face value. c = max(1, tau min over the models of
+// chi2/(n - k)); bic(chi2/c, k, n), aic(chi2/c, k). tau is the best model's
+// residual correlation time (gapAnalysis.h): chi2/dof is the residual's
+// variance against the noise, c its LONG-RUN variance (the variance of its
+// sums: a model error smooth over L rows moves a sum over them as much as
+// L / tau independent samples, and so does every effect's fit to it). Without
+// tau, a systematic residual (data from a finer shell than the model's)
+// still credited a fitted parameter with n times the small share of it that
+// the parameter's signature happens to match (tutorials/modelGap/README.md).
+double overdispersion(const std::vector<double>& chi2, const std::vector<int>& k, int n,
+                      double correlationTime = 1);
+// The model of best chi2/(n - k) (the one that sets c), -1 if none.
+int bestFittingModel(const std::vector<double>& chi2, const std::vector<int>& k, int n);
 
 }  // namespace modelGap
 

@@ -113,6 +113,29 @@ double chiSquare(const Observations& obs, const Series& m, double offset) {
   return chi2;
 }
 
+double residualCorrelationTime(const Observations& obs, const Series& m, double offset) {
+  const int rows = static_cast<int>(obs.time.size());
+  if (rows < 8 || obs.names.empty()) return 1.0;
+  const auto y = modelAtData(obs, m, offset);
+  std::vector<std::vector<double>> z(obs.names.size(), std::vector<double>(rows));
+  for (size_t c = 0; c < obs.names.size(); ++c)
+    for (int i = 0; i < rows; ++i) z[c][i] = (obs.values[c][i] - y[c][i]) / obs.sigma[c];
+  auto autocovariance = [&](int lag) {
+    double s = 0;
+    for (const std::vector<double>& zc : z)
+      for (int i = 0; i + lag < rows; ++i) s += zc[i] * zc[i + lag];
+    return s / (static_cast<double>(rows) * z.size());
+  };
+  const double g0 = autocovariance(0);
+  if (!(g0 > 0)) return 1.0;
+  const double rho = std::clamp(autocovariance(1) / g0, -0.999, 0.999);
+  const double alpha = 4 * rho * rho / std::pow((1 - rho) * (1 + rho), 2);
+  const int b = std::min(rows - 1, static_cast<int>(1.1447 * std::cbrt(alpha * rows)));
+  double lrv = g0;
+  for (int k = 1; k <= b; ++k) lrv += 2 * (1 - k / (b + 1.0)) * autocovariance(k);
+  return std::max(1.0, lrv / g0);
+}
+
 std::vector<WindowStats> analyseGap(const Observations& obs, const Series& m, double offset,
                                     const std::vector<Phase>& phases) {
   const auto y = modelAtData(obs, m, offset);

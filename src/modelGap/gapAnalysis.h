@@ -68,6 +68,18 @@ std::vector<std::vector<double>> modelAtData(const Observations& obs, const Seri
 // chi2 of the whole data set for a model at an offset.
 double chiSquare(const Observations& obs, const Series& model, double offset);
 
+// The residual's correlation time tau = (long-run variance) / variance of
+// z_ci = (y_ci - m_ci) / sigma_c along the rows, pooled over the columns:
+// tau = 1 + 2 sum_{k=1..b} (1 - k/(b+1)) gamma_k / gamma_0 (Bartlett
+// weights: the Newey & West 1987 estimator, never negative), gamma_k the
+// lag-k autocovariance about ZERO (a constant bias is a correlated residual
+// too), the bandwidth b from Andrews' (1991) AR(1) plug-in, b = 1.1447
+// (alpha N)^(1/3), alpha = 4 rho^2 / ((1 - rho)^2 (1 + rho)^2), rho the lag-1
+// autocorrelation, b <= N - 1. White noise gives tau ~ 1; a residual that a
+// model error keeps smooth over L rows gives ~ L. At least 1 (a negative
+// correlation is not taken as extra evidence); 1 with fewer than 8 rows.
+double residualCorrelationTime(const Observations& obs, const Series& model, double offset);
+
 struct WindowStats {
   std::string phase, column;
   int n = 0;

@@ -86,7 +86,8 @@ void writeReport(const std::string& dir, const Observations& obs, const Workflow
         md << "| " << s.column << " | " << fmt(s.rmse) << " | " << fmt(s.gap) << " | " << fmt(s.z) << " | "
            << (s.significant ? "**yes**" : "no") << " |\n";
     md << "\n### Ranking\n\nOverdispersion c = " << fmt(rr.overdispersion, 3)
-       << " (the best model's chi2/dof, at least 1; every chi2 is divided by it before BIC and AIC).\n\n"
+       << " (the best model's chi2/dof times its residual's correlation time " << fmt(rr.correlationTime, 3)
+       << ", at least 1; every chi2 is divided by it before BIC and AIC).\n\n"
        << "Recalibrated model: chi2 " << fmt(rr.calibrated.chi2, 6) << ", k = " << rr.kCalibrated
        << ", BIC " << fmt(rr.bicCalibrated, 6);
     for (size_t j = 0; j < rr.calibrated.values.size() && j < opt.calibration.size(); ++j)

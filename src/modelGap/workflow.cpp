@@ -370,9 +370,20 @@ WorkflowResult runWorkflow(const Observations& obsIn, const CompressionSetup& se
     {
       std::vector<double> chi2{rr.calibrated.chi2};
       std::vector<int> ks{rr.kCalibrated};
+      std::vector<const FitResult*> fits{&rr.calibrated};
       for (const CandidateResult& c : rr.ranking)
-        if (c.status == "ok") chi2.push_back(c.fit.chi2), ks.push_back(c.k);
-      rr.overdispersion = overdispersion(chi2, ks, n);
+        if (c.status == "ok") chi2.push_back(c.fit.chi2), ks.push_back(c.k), fits.push_back(&c.fit);
+      const int bestFit = bestFittingModel(chi2, ks, n);
+      if (bestFit >= 0)
+        rr.correlationTime = residualCorrelationTime(obs, fits[bestFit]->series, fits[bestFit]->offset);
+      rr.overdispersion = overdispersion(chi2, ks, n, rr.correlationTime);
+      // the recalibration's uncertainties, computed before tau was known,
+      // on the same scale as the candidates' (fit.h)
+      {
+        const double perDof = rr.calibrated.chi2 / std::max(1, n - rr.kCalibrated);
+        const double rescale = std::sqrt(std::max(1.0, rr.correlationTime * perDof) / std::max(1.0, perDof));
+        for (double& s : rr.calibrated.sigmas) s *= rescale;
+      }
       const double q = rr.overdispersion;
       rr.bicCalibrated = bic(rr.calibrated.chi2 / q, rr.kCalibrated, n);
       rr.aicCalibrated = aic(rr.calibrated.chi2 / q, rr.kCalibrated);
@@ -384,7 +395,8 @@ WorkflowResult runWorkflow(const Observations& obsIn, const CompressionSetup& se
         c.deltaAic = rr.aicCalibrated - c.aic;
       }
       if (opt.verbose) {
-        std::cout << "modelGap: overdispersion c = " << q << " (the best model's chi2/dof, at least 1)";
+        std::cout << "modelGap: overdispersion c = " << q << " (the best model's chi2/dof x its residual's correlation time "
+                  << rr.correlationTime << ", at least 1)";
         for (const CandidateResult& c : rr.ranking)
           if (c.status == "ok") std::cout << "; " << c.effect.name << " dBIC " << c.deltaBic;
         std::cout << std::endl;
@@ -410,7 +422,9 @@ WorkflowResult runWorkflow(const Observations& obsIn, const CompressionSetup& se
           const ModelFunction m = [&own, correction](const ModelVariant& v) {
             return applyCorrection(simulateCompression(own, v), correction);
           };
-          fitUncertainties(obs, m, cj.parameters, base, opt.fit, cj.fit);
+          FitOptions fo = opt.fit;
+          fo.correlationTime = rr.correlationTime;
+          fitUncertainties(obs, m, cj.parameters, base, fo, cj.fit);
         });
       }
       for (std::thread& t : up) t.join();

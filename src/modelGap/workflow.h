@@ -16,15 +16,19 @@
 // Overdispersion: when even the best-fitting model (calibrated or any
 // candidate) has chi2/dof = c > 1, every chi2 is divided by c before the
 // scores (quasi-likelihood QBIC, fit.h): the residual is then not only the
-// noise, and its systematic part must not be credited to an effect.
-// Measured: data from a 1282-vertex shell with NO hidden effect (the
-// workflow's fine shell has 642) leave c = 3.0, and at face value bending
-// rigidity x 0.99 was "found" with dBIC 18.8; with c, 1.7 (none named).
-// Not enough on every seed: seed 32 of the same data keeps dBIC 13.5 for
-// bending x 0.98 (c = 2.5): the fine shell's discretisation error looks
-// like a small change of bending rigidity (open, tutorials/modelGap/
-// README.md). Where the right effect fits the data to their noise, c =
-// 1.00-1.04 and nothing changes.
+// noise, and its systematic part must not be credited to an effect. c is
+// the residual's LONG-RUN variance against the noise: chi2/dof times the
+// best model's residual correlation time tau (gapAnalysis.h), since a
+// systematic residual is smooth in time and n correlated samples weigh as
+// n/tau independent ones. Measured on data from a 1282-vertex shell with
+// NO hidden effect (the workflow's fine shell has 642; `modelGapSynthetic
+// hidden none -dataVertices 1282`): seed 16, bending rigidity x 0.99 at
+// face value dBIC 18.8, with chi2/dof alone (c = 3.0) 1.7, with tau (4.9-
+// 5.5: c = 16) below 0; seed 32 bending x 0.98, 13.5 with chi2/dof (c =
+// 2.5) and -2.8 with tau (c = 12.6): none named. Where the right effect
+// fits the data to their noise, tau = 1.00-1.12 and the scores hardly
+// change. The limit (tutorials/modelGap/README.md): an effect no larger
+// than the fine shell's own discretisation error is not separated from it.
 //
 // Each candidate's fit starts from the better of two points: the effect
 // off (the recalibrated model) and the effect at its nominal strength.
@@ -70,11 +74,12 @@
 // for membrane viscosity (a change of timing) the correction misplaced in
 // time even made the true value worse than no correction, so another
 // candidate won. The surrogate finds the region, the fine shell decides.
-// Caveat: in the synthetic proof the data's shell IS the fine shell (642
-// vertices, another seed); a finer data shell (2562) differs from the 642
-// one by RMS 0.07 (decompose -dataVertices 2562): the shell is not
-// resolution-converged, so against a real spheroid the fine shell's own
-// discretisation error remains.
+// Caveat: the fine shell is not resolution-converged: data from a finer
+// shell (1282 vertices) differ from it by RMS 0.003 at the true
+// parameters (2562: 0.0075; `decompose none -dataVertices N`), which is
+// what the correlation time in the overdispersion (above) keeps from being
+// named; an effect smaller than that error is not found from such data
+// (tests/modelGap/CMakeLists.txt).
 #ifndef MODELGAP_WORKFLOW_H
 #define MODELGAP_WORKFLOW_H
 
@@ -120,6 +125,7 @@ struct RoundResult {
   int kCalibrated = 0;
   double bicCalibrated = 0, aicCalibrated = 0;
   double overdispersion = 1;           // c of the scores (fit.h), >= 1
+  double correlationTime = 1;          // tau of the best model's residual (gapAnalysis.h)
   std::vector<CandidateResult> ranking;  // best first; failed/unavailable last
   int named = -1;                      // index in ranking, -1 = none
   std::string verdict;

@@ -10,10 +10,11 @@
 # - the volume is held within 1 %;
 # - the spheroid moved downstream and deformed;
 # - serial and 2 ranks give the same mean-strain history.
-# Measured (22:00 UTC, load ~10 on 2 cores): serial 55 s, parallel 4 min
-# (OpenMPI's busy waiting on oversubscribed cores); volume 9.5e-6, smallest
-# clearance 2.65e-6 m (range 4e-6 m), serial vs parallel strain 1.6e-5
-# relative, centroid 2e-11 m. On an idle machine ~1.5 min in all.
+# Measured 18 Dec 2026 (the case's implicit fluid drag, zeta 3e-7 kg/s,
+# Q = 1e-11 m3/s; the machine shared with a 2-thread run: 10 min in all,
+# OpenMPI's busy waiting on oversubscribed cores): volume 9.3e-6, smallest
+# clearance 2.14e-6 m (range 4e-6 m), serial vs parallel strain 6.1e-5
+# relative, centroid 4.2e-10 m. On an idle machine ~1.5 min in all.
 . "$(dirname "$0")/caseTestFunctions"
 
 serial=$(copyTutorial spheroidConstriction spheroidConstriction.serial)
@@ -72,8 +73,9 @@ done
 # Serial = parallel: the mean strain (column 18) and the centroid (column 4)
 # at the same rows. The DPD side is the same on every rank (every rank holds
 # the whole spheroid); the fluid differs by the linear solvers' tolerance
-# (p to 1e-9, U to 1e-11): measured 1.6e-5 of the strain, 2e-11 m; the
-# limits leave a factor ~50 for platform and load-balance differences, far
+# (p to 1e-9, U to 1e-11): measured 6.1e-5 of the strain, 4.2e-10 m; the
+# limits leave factors of 16 and 2.4 (50 with the explicit drag, whose
+# differences were 1.6e-5 and 2e-11 m) for platform and load-balance differences, far
 # below what a wrong force exchange across ranks gives (a missing spheroid
 # on one rank, a double-counted spread: O(1)).
 ds=$(ls "$serial"/postProcessing/spheroid/*/spheroid.dat | head -1)

@@ -52,6 +52,12 @@ expectFail overlapsWall "blockMesh -dict system/blockMeshDict.walls > log.blockM
     "overlaps a wall" "shell vertex" "m on the outside"
 expectFail tooStiff "foamDictionary -entry coupling/relaxationTime -set 1e-7 $sp >/dev/null" \
     "relaxation time" "below 2 x the DPD time step"
+expectFail implicitNotBool "foamDictionary -entry coupling/implicitFluidDrag -add maybe $sp >/dev/null" \
+    "implicitFluidDrag" "maybe"
+expectFail implicitWithIbm "foamDictionary -entry coupling/type -set ibm $sp >/dev/null;
+    foamDictionary -entry coupling/thermalNoise -remove $sp >/dev/null;
+    foamDictionary -entry coupling/implicitFluidDrag -add true $sp >/dev/null" \
+    "implicitFluidDrag"
 
 # A coarse mesh runs, with the warning (h = 20 um vs the 6 um edges)
 case=$(run coarseMesh "sed -i 's/^n       20;/n       6;/' system/blockMeshDict;

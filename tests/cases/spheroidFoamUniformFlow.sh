@@ -4,12 +4,15 @@
 # fluid in uniform motion, 1 mm/s along x, is carried by the flow: after
 # 5 ms (several relaxation times m/zeta) its mean velocity is within 3 %
 # of the fluid's mean velocity, and that within 5 % of 1 mm/s. For the
-# frictional coupling (default zeta) and for ibm. About 40 s.
+# frictional coupling (default zeta), for ibm, and for the frictional
+# coupling with the fluid's drag implicit (implicitFluidDrag) at zeta =
+# 2e-7 kg/s, 2.4 x the fluid-side stiffness K_f (200 DPD sub-steps, so
+# that m/zeta is 2 of them). About 50 s.
 . "$(dirname "$0")/caseTestFunctions"
 
 check() {
     local case
-    case=$(copyTutorial spheroidBox spheroidFoamUniformFlow.$1)
+    case=$(copyTutorial spheroidBox spheroidFoamUniformFlow.$1${2:-})
     cd "$case" || fail "no case"
     cp -r 0.orig 0
     sed -i 's/^internalField   uniform (0 0 0);/internalField   uniform (1e-3 0 0);/' 0/U
@@ -18,8 +21,14 @@ check() {
     foamDictionary -entry shellSurfaceDensityModel -set 6.3012e-5 $sp >/dev/null
     foamDictionary -entry coupling/type -set "$1" $sp >/dev/null
     [ "$1" = ibm ] && foamDictionary -entry coupling/thermalNoise -remove $sp >/dev/null
+    if [ "${2:-}" = Implicit ]
+    then
+        foamDictionary -entry coupling/zeta -add 2e-7 $sp >/dev/null
+        foamDictionary -entry coupling/nSubSteps -add 200 $sp >/dev/null
+        foamDictionary -entry coupling/implicitFluidDrag -add true $sp >/dev/null
+    fi
     foamDictionary -entry endTime -set 5e-3 system/controlDict >/dev/null
-    spheroidFoam > log.spheroidFoam 2>&1 || fail "$1: spheroidFoam failed (see $case)"
+    spheroidFoam > log.spheroidFoam 2>&1 || fail "$1${2:-}: spheroidFoam failed (see $case)"
 
     # spheroid velocity: last row, columns velocityX (third from the end)
     local vs uf
@@ -30,11 +39,12 @@ check() {
     local e1 e2
     e1=$(awk -v a="$vs" -v b="$uf" 'BEGIN { d = (a - b)/b; print (d < 0 ? -d : d) }')
     e2=$(awk -v b="$uf" 'BEGIN { d = (b - 1e-3)/1e-3; print (d < 0 ? -d : d) }')
-    echo "$1: spheroid velocity $vs m/s, fluid mean $uf m/s"
-    assertLess "$e1" 0.03 "$1: |v_spheroid - u_fluid|/u_fluid"
-    assertLess "$e2" 0.05 "$1: |u_fluid - 1 mm/s|/(1 mm/s) (neutral buoyancy)"
+    echo "$1${2:-}: spheroid velocity $vs m/s, fluid mean $uf m/s"
+    assertLess "$e1" 0.03 "$1${2:-}: |v_spheroid - u_fluid|/u_fluid"
+    assertLess "$e2" 0.05 "$1${2:-}: |u_fluid - 1 mm/s|/(1 mm/s) (neutral buoyancy)"
     cd - > /dev/null
 }
 
 check frictional
 check ibm
+check frictional Implicit

@@ -9,25 +9,29 @@ target_compile_definitions(modelGapTests PRIVATE
 gtest_discover_tests(modelGapTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # Hidden effects (issue 7, "Proof on hidden effects"): synthetic data
-# from a finer shell (642 vertices) with one effect on, another seed, noise
-# of 1-5 % of the strain range and a 4 ms clock offset; the workflow
-# (162-vertex surrogate, fits finished on the 642-vertex shell, workflow.h)
-# must name the hidden effect and shrink the gap beyond the known noise by
-# at least half; with no hidden effect name none. Five effects on two
-# seeds each, at 2 % and at 5 % noise, and the no-effect case on three
-# seeds at 1, 2 and 5 % (effect:seed:noise:dataVertices), with fewer runs
-# per fit than the tutorial (24 surrogate + 8 fine-shell runs). Each test
-# uses 2 threads (PROCESSORS 2): 39-44 s of wall time each on 2 free
-# cores, the 13 8.4 min in the CI rehearsal, inside issue 7's 10 minutes (so data from the
-# 1282-vertex shell, tutorials/modelGap/README.md, are not among them).
-# Always registered (the former option MODELGAP_HIDDEN_TESTS is gone, so a
-# cached OFF cannot hide them); `ctest -LE hidden` leaves them out.
-foreach(case membraneViscosity:11:0.02:642 coreCompressibility:12:0.02:642
-             prestress:13:0.02:642 wallFriction:14:0.02:642 adhesion:15:0.02:642
-             none:16:0.02:642
+# with one effect on, another seed, noise of 1-5 % of the strain range and
+# a 4 ms clock offset, from a shell finer than the workflow's (1282
+# vertices; its fits finish on a 642-vertex shell from a 162-vertex
+# surrogate, workflow.h) or from one as fine (642); the workflow must name
+# the hidden effect and shrink the gap beyond the known noise by at least
+# half; with no hidden effect name none (effect:seed:noise:dataVertices).
+# From 1282 vertices: five effects at 2 % and nothing hidden at 1, 2 and
+# 5 %. From 642: the five at 5 %, and core compressibility at 2 % - at its
+# nominal strength it is no larger than the 642-vertex shell's own error
+# against the finer shell, and from 1282 vertices it is not found (seed
+# 18: none named; seed 12: membrane viscosity, dBIC 10.1;
+# tutorials/modelGap/README.md). Fewer runs per fit than the tutorial (24
+# surrogate + 8 fine-shell runs). Each test uses 2 threads (PROCESSORS 2):
+# ~40 s of wall time each on 2 free cores, the 14 about 9 min, inside
+# issue 7's 10 minutes. Always registered (the former option
+# MODELGAP_HIDDEN_TESTS is gone, so a cached OFF cannot hide them);
+# `ctest -LE hidden` leaves them out.
+foreach(case membraneViscosity:11:0.02:1282 prestress:13:0.02:1282
+             wallFriction:14:0.02:1282 adhesion:15:0.02:1282
+             bendingRigidity:17:0.02:1282 coreCompressibility:12:0.02:642
+             none:16:0.02:1282 none:26:0.05:1282 none:27:0.01:1282
              membraneViscosity:21:0.05:642 coreCompressibility:22:0.05:642
-             prestress:23:0.05:642 wallFriction:24:0.05:642 adhesion:25:0.05:642
-             none:26:0.05:642 none:27:0.01:642)
+             prestress:23:0.05:642 wallFriction:24:0.05:642 adhesion:25:0.05:642)
   string(REPLACE ":" ";" parts ${case})
   list(GET parts 0 effect)
   list(GET parts 1 seed)

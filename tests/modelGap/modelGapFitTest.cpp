@@ -132,6 +132,11 @@ TEST(modelGapFit, OverdispersionIsTheBestModelsChi2PerDof) {
   EXPECT_NEAR(overdispersion({300, 290, 500}, {2, 3, 3}, 100), 290.0 / 97, 1e-12);
   EXPECT_DOUBLE_EQ(overdispersion({90, 80}, {2, 3}, 100), 1.0);  // at the noise: 1
   EXPECT_DOUBLE_EQ(overdispersion({}, {}, 100), 1.0);
+  // the long-run form: c x the best model's residual correlation time
+  EXPECT_NEAR(overdispersion({300, 290, 500}, {2, 3, 3}, 100, 4.0), 4 * 290.0 / 97, 1e-12);
+  EXPECT_NEAR(overdispersion({90, 80}, {2, 3}, 100, 2.0), 2 * 80.0 / 97, 1e-12);
+  EXPECT_EQ(bestFittingModel({300, 290, 500}, {2, 3, 3}, 100), 1);
+  EXPECT_EQ(bestFittingModel({}, {}, 100), -1);
   const int n = 1000;
   const double base = 1000, cand = 980;  // a gain of 20 at the noise
   const double c = overdispersion({3 * base, 3 * cand}, {2, 3}, n);

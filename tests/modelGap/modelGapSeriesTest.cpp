@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "counterRng.h"
 #include "gapAnalysis.h"
@@ -111,4 +112,40 @@ TEST(modelGapSeries, GapStatisticsAgainstNoise) {
       EXPECT_NEAR(s.gap, 0.05, 0.005);
     }
   }
+}
+
+// The residual's correlation time (gapAnalysis.h) against the long-run
+// variance of known processes: white noise 1, AR(1) with rho = 0.8
+// (1 + rho)/(1 - rho) = 9 (the Bartlett weights and the sampling of
+// 2000 rows leave it within 6-11), a bias of 2 sigma a long correlation.
+TEST(modelGapSeries, ResidualCorrelationTimeOfWhiteCorrelatedAndBiasedResiduals) {
+  const dpd::CounterRng rng(8, 0, 0);
+  const int rows = 2000;
+  auto tau = [&](const std::function<double(int, int)>& residual) {
+    Observations obs;
+    Series m;
+    obs.names = {"strain", "segmentStrain0"};
+    m.names = obs.names;
+    obs.values.assign(2, std::vector<double>(rows));
+    m.values.assign(2, std::vector<double>(rows, 0.0));
+    for (int i = 0; i < rows; ++i) obs.time.push_back(i), m.time.push_back(i);
+    for (int c = 0; c < 2; ++c)
+      for (int i = 0; i < rows; ++i) obs.values[c][i] = 0.01 * residual(i, c);
+    obs.sigma = {0.01, 0.01};
+    obs.sigmaEstimated = {false, false};
+    return residualCorrelationTime(obs, m, 0.0);
+  };
+  const double white = tau([&](int i, int c) { return rng.gaussian(i, c); });
+  EXPECT_GE(white, 1.0);
+  EXPECT_LT(white, 1.2);
+  std::vector<std::vector<double>> ar(2, std::vector<double>(rows));
+  const double rho = 0.8;
+  for (int c = 0; c < 2; ++c) {
+    ar[c][0] = rng.gaussian(0, c, 1);
+    for (int i = 1; i < rows; ++i) ar[c][i] = rho * ar[c][i - 1] + std::sqrt(1 - rho * rho) * rng.gaussian(i, c, 1);
+  }
+  const double correlated = tau([&](int i, int c) { return ar[c][i]; });
+  EXPECT_GT(correlated, 6.0);
+  EXPECT_LT(correlated, 11.0);
+  EXPECT_GT(tau([&](int i, int c) { return 2.0 + rng.gaussian(i, c, 2); }), 10.0);
 }

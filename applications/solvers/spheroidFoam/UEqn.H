@@ -30,6 +30,14 @@ if (!bodyForceFaceFlux)
     UEqn -= fB;     // i.e. UEqn == fB (fvMatrix: source += V fB)
 }
 
+// The implicit part of the drag (frictional implicitFluidDrag): fB holds
+// the drag at u^n, so beta (U^n - U) moves it to u^{n+1}
+if (dragCoeff)
+{
+    UEqn += fvm::Sp(dragCoeff(), U);
+    UEqn -= dragCoeff()*U.oldTime();
+}
+
 UEqn.relax();
 
 fvOptions.constrain(UEqn);

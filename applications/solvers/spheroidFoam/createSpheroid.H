@@ -4,6 +4,28 @@
 
 autoPtr<immersedSpheroid> spheroid(immersedSpheroid::New(runTime, mesh));
 
+// With the coupling's implicitFluidDrag, the drag coefficient beta [1/s] of
+// the momentum term beta (U - U^n) (UEqn.H)
+autoPtr<volScalarField> dragCoeff;
+if (spheroid && spheroid->implicitDrag())
+{
+    dragCoeff.reset
+    (
+        new volScalarField
+        (
+            IOobject
+            (
+                "dragCoeff", runTime.timeName(), mesh,
+                IOobject::NO_READ, IOobject::NO_WRITE
+            ),
+            mesh,
+            dimensionedScalar(inv(dimTime), Zero)
+        )
+    );
+    Info<< "Implicit fluid-side drag: beta (U - U^n) in the momentum"
+        << " equation" << nl << endl;
+}
+
 autoPtr<volScalarField> spheroidIndicator;
 autoPtr<volScalarField> nuMix;
 

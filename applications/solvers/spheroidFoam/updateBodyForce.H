@@ -6,6 +6,10 @@ fB.correctBoundaryConditions();
 if (spheroid)
 {
     spheroid->correct(U, fB);
+    if (dragCoeff)
+    {
+        spheroid->dragCoefficient(dragCoeff.ref());
+    }
 
     if (nuMix)
     {

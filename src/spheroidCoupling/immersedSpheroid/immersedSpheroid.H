@@ -267,6 +267,15 @@ public:
         //  the kinematic body force fB [m/s2]; U is u^n
         void correct(const volVectorField& U, volVectorField& fB);
 
+        //- Does the fluid take part of the drag implicitly (the
+        //  coupling's implicitFluidDrag)?
+        bool implicitDrag() const;
+
+        //- After correct(): the fluid's implicit drag coefficient beta =
+        //  sum_i zeta_f delta_h(x - X^n_i)/rho [1/s] (zeta_f the coupling's
+        //  implicitFluidDrag), for the momentum term beta (U - U^n)
+        void dragCoefficient(volScalarField& beta) const;
+
         //- Indicator of the interior: 1 inside, 0 outside, smoothed over
         //  the kernel width (cells in the shell's bounding box only)
         void indicator(volScalarField& I) const;

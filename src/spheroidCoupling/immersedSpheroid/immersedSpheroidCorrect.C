@@ -112,6 +112,25 @@ void Foam::immersedSpheroid::correct
 }
 
 
+bool Foam::immersedSpheroid::implicitDrag() const
+{
+    return coupling_->implicitFluidDrag() > 0;
+}
+
+
+void Foam::immersedSpheroid::dragCoefficient(volScalarField& beta) const
+{
+    beta.primitiveFieldRef() = 0;
+    beta.correctBoundaryConditions();
+    const scalarField zeta
+    (
+        model_->numShell(),
+        coupling_->implicitFluidDrag()/rho_
+    );
+    stencil_->spread(zeta, beta);
+}
+
+
 Foam::vector Foam::immersedSpheroid::momentum() const
 {
     const label nv = model_->numShell();

@@ -42,10 +42,21 @@ Foam::spheroidCouplings::frictional::frictional
     zeta_(0),
     sigma_(0),
     noise_(dict.getOrDefault<bool>("thermalNoise", true, keyType::LITERAL)),
-    given_(false)
+    given_(false),
+    implicit_
+    (
+        dict.getOrDefault<bool>("implicitFluidDrag", false, keyType::LITERAL)
+    )
 {
     using namespace spheroidFoam;
-    checkEntries(dict, {"type", "zeta", "relaxationTime", "thermalNoise", "nSubSteps"});
+    checkEntries
+    (
+        dict,
+        {
+            "type", "zeta", "relaxationTime", "thermalNoise", "nSubSteps",
+            "implicitFluidDrag"
+        }
+    );
 
     const scalar mSI = units_.massToSI(mass_);
     const scalar dtSI = units_.timeToSI(dt_);
@@ -91,7 +102,7 @@ Foam::spheroidCouplings::frictional::frictional
             << exit(FatalIOError);
     }
     const scalar S = zetaSI/ctx.fluidDrag;
-    if (S > 1)
+    if (S > 1 && !implicit_)
     {
         WarningInFunction
             << "Fluid-side coupling number zeta/K_f = " << S << " > 1"
@@ -106,7 +117,8 @@ Foam::spheroidCouplings::frictional::frictional
 
     Info<< "frictional coupling: zeta = " << zetaSI << " kg/s, m/zeta = "
         << tau << " s = " << tau/dtSI << " DPD steps, zeta/K_f = "
-        << S << ", thermal noise " << (noise_ ? "on" : "off") << nl;
+        << S << ", thermal noise " << (noise_ ? "on" : "off")
+        << ", fluid-side drag " << (implicit_ ? "implicit" : "explicit") << nl;
 }
 
 
@@ -146,6 +158,12 @@ void Foam::spheroidCouplings::frictional::force
             f(d, i) += F;
         }
     }
+}
+
+
+Foam::scalar Foam::spheroidCouplings::frictional::implicitFluidDrag() const
+{
+    return implicit_ ? units_.frictionToSI(zeta_) : 0;
 }
 
 

@@ -46,6 +46,24 @@ Description
     through at F/(N zeta): set zeta there (spheroidConstriction does). It
     is saved in the state, so a restart uses the same value. The default
     depends on the mesh: a mesh study sets zeta itself.
+    implicitFluidDrag true removes the fluid-side limit: the fluid takes the
+    drag zeta (v_i - u(X_i)) at u^{n+1}, not u^n, as the cell term
+    beta (U^{n+1} - U^n) beside the spread impulse, beta = sum_i zeta
+    delta_h(x - X_i)/rho (immersedSpheroid::dragCoefficient; the
+    penalisation of Brinkman-type immersed boundaries, e.g. Angot, Bruneau
+    & Fabrie 1999, here of the membrane's kernel band only). The particles
+    still see u^n, so momentum is exchanged exactly only in a steady flow:
+    the pair differs by beta (U^{n+1} - U^n) per volume, the fluid's change
+    over one step. Summed over the steps that telescopes to at most
+    N zeta deltaT |Delta u| (Delta u the fluid velocity's change at the
+    vertices over the run), but N zeta deltaT is a large mass once zeta
+    deltaT > M_f: measured in tests/cases/spheroidFoamUniformFlow (zeta =
+    2.4 K_f) the total momentum, conserved to round-off by the explicit
+    form, grows 1.8 % in the first step, while the capsule takes up its
+    1.9 %, and ends 1.2 % up. In a slowly changing Stokes flow it acts as
+    an added inertia N zeta deltaT of the membrane's fluid, first order in
+    deltaT. Only the particle-side limit remains: zeta up to m/(2 dt_dpd),
+    a nearly impermeable membrane (slip F/(N zeta)).
 
     Reference:
     \verbatim
@@ -61,6 +79,7 @@ Usage
         type            frictional;
         relaxationTime  1e-3;       // or zeta [kg/s]; default: see above
         thermalNoise    true;
+        implicitFluidDrag false;
     }
     \endverbatim
     \table
@@ -69,6 +88,7 @@ Usage
         zeta           | drag coefficient per vertex [kg/s]   | no  | see above
         relaxationTime | m/zeta [s] (instead of zeta)         | no  | see above
         thermalNoise   | add the FDT noise                    | no  | true
+        implicitFluidDrag | the fluid's drag at u^{n+1} (below) | no | false
         nSubSteps      | (read by immersedSpheroid)           | no  | auto
     \endtable
 
@@ -123,6 +143,9 @@ class frictional
         //- zeta was given (zeta or relaxationTime), not the default
         bool given_;
 
+        //- The fluid takes the drag at u^{n+1} (implicitFluidDrag)
+        bool implicit_;
+
 
 public:
 
@@ -156,6 +179,8 @@ public:
             dpd::Points& f,
             dpd::Points& Fc
         ) const;
+
+        virtual scalar implicitFluidDrag() const;
 
         virtual void writeState(dictionary& state) const;
 

@@ -205,6 +205,14 @@ public:
             dpd::Points& Fc
         ) const = 0;
 
+        //- The part of the drag per vertex [kg/s] that the FLUID takes
+        //  implicitly, at u^{n+1} (immersedSpheroid::dragCoefficient);
+        //  0: all of the coupling force is explicit (the default)
+        virtual scalar implicitFluidDrag() const
+        {
+            return 0;
+        }
+
         //- Entries to save for an exact restart
         virtual void writeState(dictionary& state) const
         {}
