@@ -4,6 +4,22 @@
 
 autoPtr<immersedSpheroid> spheroid(immersedSpheroid::New(runTime, mesh));
 
+// A zero field of the spheroid's (the solver fills it every step)
+const auto newSpheroidField = [&]
+(
+    const word& name,
+    const dimensionSet& dims,
+    const IOobject::writeOption w
+)
+{
+    return new volScalarField
+    (
+        IOobject(name, runTime.timeName(), mesh, IOobject::NO_READ, w),
+        mesh,
+        dimensionedScalar(dims, Zero)
+    );
+};
+
 // With the coupling's implicitFluidDrag, the drag coefficient beta [1/s] of
 // the momentum term beta (U - U^n) (UEqn.H)
 autoPtr<volScalarField> dragCoeff;
@@ -11,16 +27,7 @@ if (spheroid && spheroid->implicitDrag())
 {
     dragCoeff.reset
     (
-        new volScalarField
-        (
-            IOobject
-            (
-                "dragCoeff", runTime.timeName(), mesh,
-                IOobject::NO_READ, IOobject::NO_WRITE
-            ),
-            mesh,
-            dimensionedScalar(inv(dimTime), Zero)
-        )
+        newSpheroidField("dragCoeff", inv(dimTime), IOobject::NO_WRITE)
     );
     Info<< "Implicit fluid-side drag: beta (U - U^n) in the momentum"
         << " equation" << nl << endl;
@@ -42,16 +49,7 @@ if (spheroid && spheroid->viscosityRatio() != 1)
     }
     spheroidIndicator.reset
     (
-        new volScalarField
-        (
-            IOobject
-            (
-                "spheroidIndicator", runTime.timeName(), mesh,
-                IOobject::NO_READ, IOobject::AUTO_WRITE
-            ),
-            mesh,
-            dimensionedScalar(dimless, Zero)
-        )
+        newSpheroidField("spheroidIndicator", dimless, IOobject::AUTO_WRITE)
     );
     nuMix.reset
     (

@@ -120,8 +120,7 @@ bool Foam::immersedSpheroid::implicitDrag() const
 
 void Foam::immersedSpheroid::dragCoefficient(volScalarField& beta) const
 {
-    beta.primitiveFieldRef() = 0;
-    beta.correctBoundaryConditions();
+    beta.primitiveFieldRef() = 0;   // spread() corrects the boundaries
     const scalarField zeta
     (
         model_->numShell(),
