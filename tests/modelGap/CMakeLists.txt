@@ -16,10 +16,11 @@ gtest_discover_tests(modelGapTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 # the hidden effect and shrink the gap beyond the known noise by at least
 # half; with no hidden effect name none (effect:seed:noise:dataVertices).
 # From 1282 vertices: five effects at 2 % and nothing hidden at 1, 2 and
-# 5 %. From 642: the five at 5 %, and core compressibility at 2 % - at its
-# nominal strength it is no larger than the 642-vertex shell's own error
-# against the finer shell, and from 1282 vertices it is not found (seed
-# 18: none named; seed 12: membrane viscosity, dBIC 10.1;
+# 5 %. From 642: the same five at 5 % with other seeds (so two seeds each),
+# and core compressibility at 2 % - at its nominal strength it is no
+# larger than the 642-vertex shell's own error against the finer shell,
+# and from 1282 vertices it is not found (seed 18: none named; seed 12:
+# membrane viscosity, dBIC 10.1;
 # tutorials/modelGap/README.md). Fewer runs per fit than the tutorial (24
 # surrogate + 8 fine-shell runs). Each test uses 2 threads (PROCESSORS 2):
 # 37-44 s of wall time each on 2 free cores, the 14 558 s (9.3 min) in the
@@ -31,7 +32,7 @@ foreach(case membraneViscosity:11:0.02:1282 prestress:13:0.02:1282
              wallFriction:14:0.02:1282 adhesion:15:0.02:1282
              bendingRigidity:17:0.02:1282 coreCompressibility:12:0.02:642
              none:16:0.02:1282 none:26:0.05:1282 none:27:0.01:1282
-             membraneViscosity:21:0.05:642 coreCompressibility:22:0.05:642
+             membraneViscosity:21:0.05:642 bendingRigidity:22:0.05:642
              prestress:23:0.05:642 wallFriction:24:0.05:642 adhesion:25:0.05:642)
   string(REPLACE ":" ";" parts ${case})
   list(GET parts 0 effect)
