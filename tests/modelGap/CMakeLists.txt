@@ -23,8 +23,8 @@ gtest_discover_tests(modelGapTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 # membrane viscosity, dBIC 10.1;
 # tutorials/modelGap/README.md). Fewer runs per fit than the tutorial (24
 # surrogate + 8 fine-shell runs). Each test uses 2 threads (PROCESSORS 2):
-# 37-44 s of wall time each on 2 free cores, the 14 558 s (9.3 min) in the
-# CI rehearsal of ed10735, inside
+# 38-44 s of wall time each on 2 free cores, the 14 571 s (9.5 min) in the
+# CI rehearsal of c653c84, inside
 # issue 7's 10 minutes. Always registered (the former option
 # MODELGAP_HIDDEN_TESTS is gone, so a cached OFF cannot hide them);
 # `ctest -LE hidden` leaves them out.
