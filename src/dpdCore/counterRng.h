@@ -50,6 +50,7 @@ constexpr std::uint64_t initialPositions = 3;   // dpdFluid initial positions
 constexpr std::uint64_t initialVelocities = 4;  // dpdFluid initial velocities
 constexpr std::uint64_t spheroidCorePositions = 5;  // spheroidModel core fill
 constexpr std::uint64_t spheroidVelocities = 6;     // spheroidModel initial velocities
+constexpr std::uint64_t wallLubrication = 7;        // wall film noise (wallLubrication.h)
 }  // namespace rngStream
 
 // SplitMix64 finaliser: a bijection on 64 bits with full avalanche.

@@ -9,12 +9,14 @@
 #   the contact force held the shell off them (clearance above range/4);
 # - the volume is held within 1 %;
 # - the spheroid moved downstream and deformed;
+# - the sub-grid wall film acts on the fluid (vertices in it);
 # - serial and 2 ranks give the same mean-strain history.
-# Measured 18 Dec 2026 (the case's implicit fluid drag, zeta 3e-7 kg/s,
-# Q = 1e-11 m3/s; the machine shared with a 2-thread run: 10 min in all,
-# OpenMPI's busy waiting on oversubscribed cores): volume 9.3e-6, smallest
-# clearance 2.14e-6 m (range 4e-6 m), serial vs parallel strain 6.1e-5
-# relative, centroid 4.2e-10 m. On an idle machine ~1.5 min in all.
+# Measured 22 Dec 2026 (the case's implicit fluid drag, zeta 3e-7 kg/s,
+# Q = 1e-11 m3/s, the wall film on the fluid; the machine shared with a
+# serial spheroidFoam run: 4 min in all, OpenMPI's busy waiting on
+# oversubscribed cores): volume 9.4e-6, smallest clearance 2.12e-6 m
+# (range 4e-6 m), up to 79 vertices in the film, serial vs parallel strain
+# 6.3e-5 relative, centroid 4.3e-10 m. On an idle machine ~1.5 min in all.
 . "$(dirname "$0")/caseTestFunctions"
 
 serial=$(copyTutorial spheroidConstriction spheroidConstriction.serial)
@@ -61,6 +63,13 @@ $out"
     # run otherwise; no vertex outside in 0.1 s either way)
     assertLess "$(awk -v r="$range" 'BEGIN { print r/4 }')" "$c" \
         "$tag: the wall contact holds the shell off the wall: range/4 [m] < smallest clearance"
+
+    # The sub-grid wall film acts on the fluid where the shell meets the
+    # taper's walls (wall { lubrication { actsOn fluid; } })
+    grep -q '^Wall film: the momentum sink' "$log" || fail "$tag: no wall film on the fluid (see $log)"
+    nFilm=$(sed -n 's/^Spheroid: wall film force .* N on \([0-9]*\) vertices/\1/p' "$log" \
+        | awk '$1 > m { m = $1 } END { print m + 0 }')
+    assertLess 0 "$nFilm" "$tag: shell vertices in the wall film (up to $nFilm)"
 
     # Moved downstream, deformed
     awk '!/^#/ && NF { if (n++ == 0) z0 = $4; z = $4; e = $18 }

@@ -50,6 +50,19 @@ expectFail overlapsWall "blockMesh -dict system/blockMeshDict.walls > log.blockM
     foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; }' $sp >/dev/null;
     foamDictionary -entry centre -set '(60e-6 15e-6 60e-6)' $sp >/dev/null" \
     "overlaps a wall" "shell vertex" "m on the outside"
+walled="blockMesh -dict system/blockMeshDict.walls > log.blockMesh 2>&1"
+expectFail lubricationNotDict "$walled;
+    foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication yes; }' $sp >/dev/null" \
+    "Entry 'lubrication'" "must be a" "sub-dictionary"
+expectFail lubricationMisspelt "$walled;
+    foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { minGapp 1e-7; } }' $sp >/dev/null" \
+    "minGapp" "actsOn" "minGap" "thermalNoise"
+expectFail lubricationTooStiff "$walled;
+    foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { actsOn membrane; minGap 1e-12; } }' $sp >/dev/null" \
+    "Entry 'minGap' 1e-12 m" "below 2 x the DPD time step" "Raise minGap"
+expectFail lubricationActsOn "$walled;
+    foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { actsOn wall; } }' $sp >/dev/null" \
+    "Entry 'actsOn' wall" "expected fluid" "or membrane"
 expectFail tooStiff "foamDictionary -entry coupling/relaxationTime -set 1e-7 $sp >/dev/null" \
     "relaxation time" "below 2 x the DPD time step"
 expectFail implicitNotBool "foamDictionary -entry coupling/implicitFluidDrag -add maybe $sp >/dev/null" \

@@ -38,6 +38,13 @@ if (dragCoeff)
     UEqn -= dragCoeff()*U.oldTime();
 }
 
+// The unresolved wall film under the shell (spheroidWallContact): its
+// friction pulls the fluid there towards the wall's rest, implicitly
+if (wallFilmCoeff)
+{
+    UEqn += fvm::Sp(wallFilmCoeff(), U);
+}
+
 UEqn.relax();
 
 fvOptions.constrain(UEqn);

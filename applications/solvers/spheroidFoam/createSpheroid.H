@@ -33,6 +33,19 @@ if (spheroid && spheroid->implicitDrag())
         << " equation" << nl << endl;
 }
 
+// With the wall film on the fluid (wall { lubrication { actsOn fluid; } }),
+// the coefficient beta_w [1/s] of the momentum sink beta_w U (UEqn.H)
+autoPtr<volScalarField> wallFilmCoeff;
+if (spheroid && spheroid->wallFilmOnFluid())
+{
+    wallFilmCoeff.reset
+    (
+        newSpheroidField("wallFilmCoeff", inv(dimTime), IOobject::NO_WRITE)
+    );
+    Info<< "Wall film: the momentum sink beta_w U under the shell vertices"
+        << " near the walls" << nl << endl;
+}
+
 autoPtr<volScalarField> spheroidIndicator;
 autoPtr<volScalarField> nuMix;
 

@@ -10,6 +10,10 @@ if (spheroid)
     {
         spheroid->dragCoefficient(dragCoeff.ref());
     }
+    if (wallFilmCoeff)
+    {
+        spheroid->wallFilmCoefficient(wallFilmCoeff.ref());
+    }
 
     if (nuMix)
     {

@@ -359,7 +359,14 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
     // markers outside it, naming them)
     if (dict.found("wall", keyType::LITERAL))
     {
-        wall_.reset(new spheroidWallContact(mesh_, dict.subDict("wall"), params_.units));
+        wall_.reset
+        (
+            new spheroidWallContact
+            (
+                mesh_, dict.subDict("wall"), params_, rho_*nu_,
+                model_->shell().tri, props_.options().seed
+            )
+        );
         wall_->check(X);
     }
 
@@ -440,7 +447,7 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
             load_->addForce(x, model_->numShell(), f);
             if (wall_.valid())
             {
-                wall_->addForces(x, model_->numShell(), f);
+                wall_->addForces(x, v, model_->numShell(), model_->stepCount(), f);
             }
             coupling_->force(x, v, model_->stepCount(), u_, f, Fc_);
         }

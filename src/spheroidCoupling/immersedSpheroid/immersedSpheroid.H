@@ -66,6 +66,7 @@ Usage
     {
         range       2e-6;           // [m]
         strength    1e-9;           // [N]
+        lubrication { actsOn fluid; }   // optional: the sub-grid film
     }
     viscosityRatio  1;              // nu_inside/nu (1 = off)
     \endverbatim
@@ -275,6 +276,16 @@ public:
         //  sum_i zeta_f delta_h(x - X^n_i)/rho [1/s] (zeta_f the coupling's
         //  implicitFluidDrag), for the momentum term beta (U - U^n)
         void dragCoefficient(volScalarField& beta) const;
+
+        //- Whether the wall film's friction acts on the fluid
+        //  (wall { lubrication { actsOn fluid; } })
+        bool wallFilmOnFluid() const;
+
+        //- After correct(): its coefficient beta_w = sum_i gamma_i
+        //  delta_h(x - X^n_i)/rho [1/s] (gamma_i of the vertices at
+        //  X^{n+1}, spread with the stencil of X^n, as the drag), for the
+        //  momentum sink beta_w U
+        void wallFilmCoefficient(volScalarField& beta) const;
 
         //- Indicator of the interior: 1 inside, 0 outside, smoothed over
         //  the kernel width (cells in the shell's bounding box only)

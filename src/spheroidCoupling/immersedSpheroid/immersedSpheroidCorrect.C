@@ -130,6 +130,29 @@ void Foam::immersedSpheroid::dragCoefficient(volScalarField& beta) const
 }
 
 
+bool Foam::immersedSpheroid::wallFilmOnFluid() const
+{
+    return wall_.valid() && wall_->filmOnFluid();
+}
+
+
+void Foam::immersedSpheroid::wallFilmCoefficient(volScalarField& beta) const
+{
+    beta.primitiveFieldRef() = 0;   // spread() corrects the boundaries
+    const label nv = model_->numShell();
+    Eigen::VectorXd gamma;
+    dpd::Points normal;
+    wall_->filmFriction(model_->positions(), nv, gamma, normal);
+    const scalar unit = params_.units.frictionToSI(1)/rho_;
+    scalarField c(nv);
+    forAll(c, i)
+    {
+        c[i] = unit*gamma[i];
+    }
+    stencil_->spread(c, beta);
+}
+
+
 Foam::vector Foam::immersedSpheroid::momentum() const
 {
     const label nv = model_->numShell();
@@ -167,6 +190,18 @@ void Foam::immersedSpheroid::report(const volVectorField& U) const
         }
         Info<< "Spheroid: nearest wall distance " << dMin << " m, "
             << n << " vertices in the contact range" << endl;
+        if (wall_->lubricated())
+        {
+            label nFilm = 0;
+            const vector F =
+                wall_->filmForce
+                (
+                    model_->positions(), model_->velocities(),
+                    model_->numShell(), nFilm
+                );
+            Info<< "Spheroid: wall film force " << F << " N on " << nFilm
+                << " vertices" << endl;
+        }
     }
 }
 

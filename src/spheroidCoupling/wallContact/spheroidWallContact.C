@@ -4,6 +4,7 @@
 #include "wallPolyPatch.H"
 #include "wordRes.H"
 #include "Pstream.H"
+#include "counterRng.h"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -11,7 +12,10 @@ Foam::spheroidWallContact::spheroidWallContact
 (
     const fvMesh& mesh,
     const dictionary& dict,
-    const dpd::UnitScaling& units
+    const dpd::ModelParameters& params,
+    const scalar mu,
+    const std::vector<dpd::Triangle>& shellTriangles,
+    const std::uint64_t seed
 )
 :
     range_(0),
@@ -19,10 +23,17 @@ Foam::spheroidWallContact::spheroidWallContact
     patchNames_(),
     surf_(),
     search_(),
-    units_(units)
+    units_(params.units),
+    cellDistance_(),
+    lubrication_(),
+    seed_(seed),
+    shellTriangles_(shellTriangles),
+    vertexArea_(),
+    searchRadius_(0),
+    filmOnFluid_(false)
 {
     using namespace spheroidFoam;
-    checkEntries(dict, {"patches", "range", "strength"});
+    checkEntries(dict, {"patches", "range", "strength", "lubrication"});
     range_ = getPositive(dict, "range", "m");
     strength_ = getPositive(dict, "strength", "N");
 
@@ -57,21 +68,29 @@ Foam::spheroidWallContact::spheroidWallContact
         patchNames_.append(pbm[patchi].name());
     }
 
-    // The triangles of this processor's wall faces: 3 points each
+    // The triangles of this processor's wall faces: 3 points each, and the
+    // wall-normal distance from the face to its cell centre
     DynamicList<point> pts;
     DynamicList<label> region;
+    DynamicList<scalar> cellDist;
     for (const label patchi : patchIDs)
     {
         const polyPatch& pp = pbm[patchi];
+        const fvPatch& fp = mesh.boundary()[patchi];
+        const vectorField nf(fp.nf());
+        const vectorField delta(fp.delta());
         const pointField& mp = mesh.points();
-        for (const face& f : pp)
+        forAll(pp, facei)
         {
+            const face& f = pp[facei];
+            const scalar dP = mag(nf[facei] & delta[facei]);
             for (label k = 1; k + 1 < f.size(); ++k)
             {
                 pts.append(mp[f[0]]);
                 pts.append(mp[f[k]]);
                 pts.append(mp[f[k + 1]]);
                 region.append(patchi);
+                cellDist.append(dP);
             }
         }
     }
@@ -79,12 +98,18 @@ Foam::spheroidWallContact::spheroidWallContact
     // Every processor gets all of them, in processor order
     List<pointField> allPts(Pstream::nProcs());
     List<labelList> allRegion(Pstream::nProcs());
+    List<scalarList> allCellDist(Pstream::nProcs());
     allPts[Pstream::myProcNo()] = pts;
     allRegion[Pstream::myProcNo()] = region;
+    allCellDist[Pstream::myProcNo()] = cellDist;
     Pstream::gatherList(allPts);
     Pstream::scatterList(allPts);
     Pstream::gatherList(allRegion);
     Pstream::scatterList(allRegion);
+    Pstream::gatherList(allCellDist);
+    Pstream::scatterList(allCellDist);
+    cellDistance_ =
+        ListListOps::combine<scalarList>(allCellDist, accessOp<scalarList>());
 
     pointField points(ListListOps::combine<pointField>(allPts, accessOp<pointField>()));
     const labelList regions(ListListOps::combine<labelList>(allRegion, accessOp<labelList>()));
@@ -100,6 +125,12 @@ Foam::spheroidWallContact::spheroidWallContact
     Info<< "Wall contact: " << surf_.size() << " wall triangles of patches "
         << patchNames_ << ", range " << range_ << " m, strength "
         << strength_ << " N" << nl;
+
+    searchRadius_ = range_;
+    if (dict.found("lubrication", keyType::LITERAL))
+    {
+        readLubrication(dict, params, mu);
+    }
 }
 
 
@@ -112,7 +143,21 @@ Foam::scalar Foam::spheroidWallContact::distance
     vector& dir
 ) const
 {
+    label triangle;
+    return distance(X, maxDist, dir, triangle);
+}
+
+
+Foam::scalar Foam::spheroidWallContact::distance
+(
+    const point& X,
+    const scalar maxDist,
+    vector& dir,
+    label& triangle
+) const
+{
     dir = Zero;
+    triangle = -1;
     if (surf_.empty())
     {
         return maxDist;
@@ -122,6 +167,7 @@ Foam::scalar Foam::spheroidWallContact::distance
     {
         return maxDist;
     }
+    triangle = hit.index();
     const vector& n = surf_.faceNormals()[hit.index()];
     const vector r = X - hit.hitPoint();
     const scalar dist = mag(r);
@@ -135,7 +181,9 @@ Foam::scalar Foam::spheroidWallContact::distance
 Foam::label Foam::spheroidWallContact::addForces
 (
     const dpd::Points& x,
+    const dpd::Points& v,
     const label nShell,
+    const std::uint64_t step,
     dpd::Points& f
 ) const
 {
@@ -143,20 +191,49 @@ Foam::label Foam::spheroidWallContact::addForces
     const scalar F0 = units_.forceToModel(strength_);
     label nContact = 0;
 
+    const dpd::WallLubrication* lub =
+        filmOnFluid_ ? nullptr : lubrication_.get();
+    if (lub)
+    {
+        vertexArea_.resize(nShell);
+        dpd::vertexAreas(shellTriangles_, x, vertexArea_);
+    }
+    const dpd::CounterRng rng(seed_, step, dpd::rngStream::wallLubrication);
+
     for (label i = 0; i < nShell; ++i)
     {
         const point X(L*x(0, i), L*x(1, i), L*x(2, i));
         vector dir;
-        const scalar d = distance(X, range_, dir);
-        if (d >= range_)
+        label t;
+        const scalar d = distance(X, lub ? searchRadius_ : range_, dir, t);
+        if (d >= range_ && !lub)
         {
             continue;
         }
-        const scalar F = d > 0 ? F0*sqr(1 - d/range_) : F0;
-        f(0, i) += F*dir.x();
-        f(1, i) += F*dir.y();
-        f(2, i) += F*dir.z();
-        ++nContact;
+        if (d < range_)
+        {
+            const scalar F = d > 0 ? F0*sqr(1 - d/range_) : F0;
+            f(0, i) += F*dir.x();
+            f(1, i) += F*dir.y();
+            f(2, i) += F*dir.z();
+            ++nContact;
+        }
+        if (lub && t >= 0)
+        {
+            const scalar gamma =
+                lub->friction(vertexArea_[i], d/L, cellDistance_[t]/L);
+            if (gamma > 0)
+            {
+                const dpd::Vec3 n(dir.x(), dir.y(), dir.z());
+                const dpd::Vec3 xi
+                (
+                    rng.gaussian(i, 0), rng.gaussian(i, 1), rng.gaussian(i, 2)
+                );
+                dpd::Vec3 fi(dpd::Vec3::Zero());
+                lub->addForce(gamma, n, v.col(i), xi, fi);
+                f.col(i) += fi;
+            }
+        }
     }
     return nContact;
 }

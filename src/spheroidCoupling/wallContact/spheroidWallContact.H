@@ -28,6 +28,27 @@ Description
     At start, check() refuses (FatalError naming the vertex, its position
     and its distance) a shell that crosses a wall.
 
+    Optional sub-grid lubrication (sub-dictionary \c lubrication;
+    dpdCore/wallLubrication.h): the tangential shear of the film between a
+    vertex and the wall, gamma_i = mu a_i (1/d_i - 1/d_P), for d_i below
+    d_P, the distance from the nearest wall face to its cell centre, over
+    which the mesh already resolves the wall shear. mu = rho nu of
+    constant/transportProperties, a_i the vertex's third of its triangles.
+    Without it, a film thinner than the wall cells (the contact keeps about
+    0.3 range) is sheared as if it were d_P thick, and a spheroid sliding
+    along the walls is carried faster the coarser the mesh
+    (tutorials/spheroidConstriction, "Mesh independence"). Where it acts:
+    - \c fluid (default): a momentum sink of the fluid,
+      beta_w U with beta_w = sum_i gamma_i delta_h(x - X_i)/rho, implicit in
+      the momentum equation (spheroidFoam's UEqn.H; isotropic: it damps
+      the normal motion under the vertex too, which the squeeze film
+      resists even more). The membrane follows the fluid it is coupled to.
+    - \c membrane: the force -gamma_i (I - n n) v_i, with its thermal noise,
+      on the shell vertices. With the frictional coupling the fluid at the
+      vertex then slips through the membrane by gamma_i v_i/zeta, a large
+      fraction of the speed where gamma_i ~ zeta (measured: the
+      constriction's contact vertices), so the film is felt only in part.
+
 Usage
     \verbatim
     wall
@@ -35,6 +56,12 @@ Usage
         patches     (walls "side.*");   // optional: default all wall patches
         range       2e-6;               // [m]
         strength    1e-9;               // [N]
+        lubrication                     // optional: default none
+        {
+            actsOn      fluid;          // fluid | membrane; default fluid
+            minGap      2e-7;           // [m] optional: default range/10
+            thermalNoise true;          // (membrane) optional: default true
+        }
     }
     \endverbatim
     \table
@@ -42,6 +69,10 @@ Usage
         patches  | wall patch names or regular expressions  | no  | all wall patches
         range    | distance below which the force acts [m]  | yes |
         strength | force at contact, d = 0 [N]              | yes |
+        lubrication | sub-grid film shear (above)           | no  | none
+        actsOn   | fluid or membrane (above)                | no  | fluid
+        minGap   | gap below which the film friction stays that of minGap [m] | no | range/10
+        thermalNoise | the film friction's random force (membrane) | no | true
     \endtable
 
 SourceFiles
@@ -56,8 +87,11 @@ SourceFiles
 #include "triSurface.H"
 #include "triSurfaceSearch.H"
 
-#include "unitScaling.h"
+#include "spheroidParameters.h"
+#include "wallLubrication.h"
 #include "types.h"
+
+#include <memory>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -87,18 +121,53 @@ class spheroidWallContact
         //- Model <-> SI
         dpd::UnitScaling units_;
 
+        //- Per wall triangle: distance [m] from its face to the centre of
+        //  the face's cell (the resolved film)
+        scalarList cellDistance_;
+
+        //- The sub-grid film (model units), if lubrication is on
+        std::unique_ptr<dpd::WallLubrication> lubrication_;
+
+        //- Its random seed; the shell's triangles; scratch vertex areas
+        std::uint64_t seed_;
+        std::vector<dpd::Triangle> shellTriangles_;
+        mutable Eigen::VectorXd vertexArea_;
+
+        //- Largest cellDistance_ [m]: the search radius with lubrication
+        scalar searchRadius_;
+
+        //- The film's friction a momentum sink of the fluid (else a force
+        //  on the shell vertices)
+        bool filmOnFluid_;
+
+
+    // Private Member Functions
+
+        //- Read the lubrication sub-dictionary; mu [Pa s]
+        void readLubrication
+        (
+            const dictionary& dict,
+            const dpd::ModelParameters& params,
+            const scalar mu
+        );
+
 
 public:
 
     // Constructors
 
         //- Gather the wall faces of mesh (all processors); dict the
-        //  sub-dictionary wall
+        //  sub-dictionary wall; mu [Pa s] the fluid's viscosity (0: not
+        //  known, lubrication refused), the shell's triangles and the seed
+        //  of the film's noise
         spheroidWallContact
         (
             const fvMesh& mesh,
             const dictionary& dict,
-            const dpd::UnitScaling& units
+            const dpd::ModelParameters& params,
+            const scalar mu,
+            const std::vector<dpd::Triangle>& shellTriangles,
+            const std::uint64_t seed
         );
 
 
@@ -126,13 +195,59 @@ public:
             vector& dir
         ) const;
 
-        //- Add the wall forces on the shell vertices 0..nShell-1 at x (model
-        //  units) to f (model units); returns the number in contact
-        label addForces
+        //- As above, and the index of the nearest wall triangle (-1: none)
+        scalar distance
+        (
+            const point& X,
+            const scalar maxDist,
+            vector& dir,
+            label& triangle
+        ) const;
+
+        //- Whether the sub-grid film is on
+        bool lubricated() const
+        {
+            return bool(lubrication_);
+        }
+
+        //- Whether it acts on the fluid (actsOn fluid)
+        bool filmOnFluid() const
+        {
+            return lubricated() && filmOnFluid_;
+        }
+
+        //- The film's friction gamma_i (model units) of the vertices
+        //  0..nShell-1 at x and their wall normals; returns the number in
+        //  the film (gamma > 0)
+        label filmFriction
         (
             const dpd::Points& x,
             const label nShell,
+            Eigen::VectorXd& gamma,
+            dpd::Points& normal
+        ) const;
+
+        //- Add the wall forces on the shell vertices 0..nShell-1 at x with
+        //  velocities v (model units) to f (model units), the film's noise
+        //  that of DPD step `step`; returns the number in contact
+        label addForces
+        (
+            const dpd::Points& x,
+            const dpd::Points& v,
+            const label nShell,
+            const std::uint64_t step,
             dpd::Points& f
+        ) const;
+
+        //- The film's friction force [N] at the shell's velocity (without
+        //  its noise) at x, v (model units), and the number of vertices in
+        //  the film (d < d_P); zero without lubrication
+        vector filmForce
+        (
+            const dpd::Points& x,
+            const dpd::Points& v,
+            const label nShell,
+            label& nFilm
         ) const;
 
         //- FatalError if a vertex of X [m] crosses a wall; Info of the

@@ -1,0 +1,145 @@
+#include "spheroidWallContact.H"
+#include "spheroidEntryChecks.H"
+#include "checkEntries.H"
+
+// The sub-grid wall film (lubrication sub-dictionary): its set-up and the
+// friction per vertex
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+void Foam::spheroidWallContact::readLubrication
+(
+    const dictionary& wallDict,
+    const dpd::ModelParameters& params,
+    const scalar mu
+)
+{
+    using namespace spheroidFoam;
+    if (!wallDict.isDict("lubrication"))
+    {
+        FatalIOErrorInFunction(wallDict)
+            << "Entry 'lubrication' in " << wallDict.name() << " must be a"
+            << " sub-dictionary { actsOn fluid|membrane; minGap <m>; }"
+            << exit(FatalIOError);
+    }
+    const dictionary& dict = wallDict.subDict("lubrication");
+    checkEntries(dict, {"actsOn", "minGap", "thermalNoise"});
+    const word actsOn(dict.getOrDefault<word>("actsOn", "fluid", keyType::LITERAL));
+    if (actsOn != "fluid" && actsOn != "membrane")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'actsOn' " << actsOn << " in " << dict.name()
+            << ": expected fluid (the film's friction as a momentum sink of"
+            << " the fluid at the vertices) or membrane (a force on the"
+            << " shell vertices)" << exit(FatalIOError);
+    }
+    filmOnFluid_ = (actsOn == "fluid");
+    if (mu <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Sub-grid lubrication (" << dict.name() << ") needs the"
+            << " fluid's viscosity: entry 'nu' [m^2/s] of constant/"
+            << "transportProperties, with 'rho' [kg/m^3]"
+            << exit(FatalIOError);
+    }
+    scalar minGap = 0.1*range_;
+    if (dict.found("minGap", keyType::LITERAL))
+    {
+        minGap = getPositive(dict, "minGap", "m");
+    }
+    const bool noise =
+        dict.getOrDefault<bool>("thermalNoise", true, keyType::LITERAL);
+
+    lubrication_.reset(new dpd::WallLubrication);
+    lubrication_->viscosity = units_.viscosityToModel(mu);
+    lubrication_->minGap = units_.lengthToModel(minGap);
+    lubrication_->kBT = noise ? params.kBT : 0;
+    lubrication_->dt = params.timeStep;
+    searchRadius_ = max(range_, max(cellDistance_));
+
+    // The explicit friction's stability bound, as the coupling's: m/gamma
+    // of the largest vertex area (1.5 x the mean: the shell stretches) at
+    // minGap at least 2 DPD steps
+    const scalar aMax = 1.5*params.areaTotal/max(params.numVertices, 1);
+    const scalar tau = params.vertexMass/lubrication_->maxFriction(aMax);
+    if (!filmOnFluid_ && tau < 2*params.timeStep)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'minGap' " << minGap << " m in " << dict.name()
+            << ": the film friction mu a/minGap gives m/gamma = "
+            << units_.timeToSI(tau) << " s, below 2 x the DPD time step "
+            << units_.timeToSI(params.timeStep) << " s: the explicit"
+            << " friction is unstable. Raise minGap" << exit(FatalIOError);
+    }
+    Info<< "Wall lubrication: on the " << actsOn << ", mu = " << mu
+        << " Pa s, minGap " << minGap
+        << " m, wall cell distances " << min(cellDistance_) << " to "
+        << max(cellDistance_) << " m, thermal noise "
+        << (noise ? "on" : "off") << ", m/gamma at minGap "
+        << tau/params.timeStep << " DPD steps" << nl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::spheroidWallContact::filmFriction
+(
+    const dpd::Points& x,
+    const label nShell,
+    Eigen::VectorXd& gamma,
+    dpd::Points& normal
+) const
+{
+    gamma.setZero(nShell);
+    normal.setZero(3, nShell);
+    const dpd::WallLubrication* lub = lubrication_.get();
+    if (!lub)
+    {
+        return 0;
+    }
+    const scalar L = units_.length();
+    vertexArea_.resize(nShell);
+    dpd::vertexAreas(shellTriangles_, x, vertexArea_);
+    label nFilm = 0;
+    for (label i = 0; i < nShell; ++i)
+    {
+        vector dir;
+        label t;
+        const point X(L*x(0, i), L*x(1, i), L*x(2, i));
+        const scalar d = distance(X, searchRadius_, dir, t);
+        if (t >= 0)
+        {
+            gamma[i] = lub->friction(vertexArea_[i], d/L, cellDistance_[t]/L);
+            normal.col(i) = dpd::Vec3(dir.x(), dir.y(), dir.z());
+            nFilm += (gamma[i] > 0);
+        }
+    }
+    return nFilm;
+}
+
+
+Foam::vector Foam::spheroidWallContact::filmForce
+(
+    const dpd::Points& x,
+    const dpd::Points& v,
+    const label nShell,
+    label& nFilm
+) const
+{
+    Eigen::VectorXd gamma;
+    dpd::Points normal;
+    nFilm = filmFriction(x, nShell, gamma, normal);
+    dpd::Vec3 F(dpd::Vec3::Zero());
+    for (label i = 0; i < nShell; ++i)
+    {
+        lubrication_->addForce
+        (
+            gamma[i], normal.col(i), v.col(i), dpd::Vec3::Zero(), F
+        );
+    }
+    const scalar unit = units_.forceToSI(1);
+    return vector(unit*F.x(), unit*F.y(), unit*F.z());
+}
+
+
+// ************************************************************************* //
