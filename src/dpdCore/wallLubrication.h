@@ -21,6 +21,10 @@
 //     dMin bounds gamma (gamma <= mu a / dMin) where the contact force lets
 //     a vertex closer than the film it normally keeps.
 //
+//     The subtracted mu a/dP assumes the wall cell moves with the vertex;
+//     spheroidWallContact (resolvedPart measured) takes the wall cell's own
+//     velocity instead, on the fluid side.
+//
 //     The correction of a resolved force by its unresolved part is how
 //     suspension codes treat near contacts (lattice Boltzmann: Ladd 1997,
 //     Nguyen & Ladd 2002, Phys Rev E 66:046708; immersed boundaries:

@@ -12,11 +12,10 @@
 # - the sub-grid wall film acts on the fluid (vertices in it);
 # - serial and 2 ranks give the same mean-strain history.
 # Measured 22 Dec 2026 (the case's implicit fluid drag, zeta 3e-7 kg/s,
-# Q = 1e-11 m3/s, the wall film on the fluid; the machine shared with a
-# serial spheroidFoam run: 4 min in all, OpenMPI's busy waiting on
-# oversubscribed cores): volume 9.4e-6, smallest clearance 2.12e-6 m
-# (range 4e-6 m), up to 79 vertices in the film, serial vs parallel strain
-# 6.3e-5 relative, centroid 4.3e-10 m. On an idle machine ~1.5 min in all.
+# Q = 1e-11 m3/s, the wall film on the fluid with its resolved part
+# measured; idle machine: 32 s in all): volume 9.5e-6, smallest clearance
+# 2.23e-6 m (range 4e-6 m), up to 79 vertices in the film,
+# serial vs parallel strain 6.1e-5 relative, centroid 4.4e-10 m.
 . "$(dirname "$0")/caseTestFunctions"
 
 serial=$(copyTutorial spheroidConstriction spheroidConstriction.serial)

@@ -56,13 +56,19 @@ expectFail lubricationNotDict "$walled;
     "Entry 'lubrication'" "must be a" "sub-dictionary"
 expectFail lubricationMisspelt "$walled;
     foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { minGapp 1e-7; } }' $sp >/dev/null" \
-    "minGapp" "actsOn" "minGap" "thermalNoise"
+    "minGapp" "actsOn" "minGap" "thermalNoise" "resolvedPart"
 expectFail lubricationTooStiff "$walled;
     foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { actsOn membrane; minGap 1e-12; } }' $sp >/dev/null" \
     "Entry 'minGap' 1e-12 m" "below 2 x the DPD time step" "Raise minGap"
 expectFail lubricationActsOn "$walled;
     foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { actsOn wall; } }' $sp >/dev/null" \
     "Entry 'actsOn' wall" "expected fluid" "or membrane"
+expectFail lubricationResolvedPart "$walled;
+    foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { resolvedPart guessed; } }' $sp >/dev/null" \
+    "Entry 'resolvedPart' guessed" "expected assumed" "or measured"
+expectFail lubricationMeasuredOnMembrane "$walled;
+    foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { actsOn membrane; resolvedPart measured; } }' $sp >/dev/null" \
+    "resolvedPart' measured" "needs actsOn fluid"
 expectFail tooStiff "foamDictionary -entry coupling/relaxationTime -set 1e-7 $sp >/dev/null" \
     "relaxation time" "below 2 x the DPD time step"
 expectFail implicitNotBool "foamDictionary -entry coupling/implicitFluidDrag -add maybe $sp >/dev/null" \

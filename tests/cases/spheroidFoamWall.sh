@@ -6,8 +6,9 @@
 # prints each step stays > 0) and the run goes on; without the wall contact
 # the same launch carries the shell through the wall (stopped: outside the
 # mesh), so the test would see a contact that does nothing. The sub-grid
-# film (wall { lubrication }), on the fluid (the default) and on the
-# membrane (without its noise): launched along the wall as well as at it,
+# film (wall { lubrication }), on the fluid (the default) with the
+# resolved part assumed and measured, and on the membrane (without its
+# noise): launched along the wall as well as at it,
 # the shell meets the film (vertices with d below the wall cells' d_P =
 # 3 um), whose force opposes the sliding at every step, and it slides less
 # far than with the contact alone. About 2 min.
@@ -47,25 +48,26 @@ c=$(copyTutorial spheroidBox spheroidFoamWall.slide)
 (setUp "$c" "{ range 3e-6; strength 1e-9; }" "$slide" && spheroidFoam > log.spheroidFoam 2>&1) \
     || fail "sliding, contact only: the run failed (see $c)"
 dx() { awk '!/^#/ { if (x0 == "") x0 = $2; x = $2 } END { print x - x0 }' "$1/postProcessing/spheroid/0/spheroid.dat"; }
-for on in fluid membrane
+for variant in fluid:assumed fluid:measured membrane:assumed
 do
-l=$(copyTutorial spheroidBox spheroidFoamWall.film.$on)
-(setUp "$l" "{ range 3e-6; strength 1e-9; lubrication { actsOn $on; thermalNoise false; } }" "$slide" \
+on=${variant%:*}; part=${variant#*:}
+l=$(copyTutorial spheroidBox spheroidFoamWall.film.$on.$part)
+(setUp "$l" "{ range 3e-6; strength 1e-9; lubrication { actsOn $on; resolvedPart $part; thermalNoise false; } }" "$slide" \
     && spheroidFoam > log.spheroidFoam 2>&1) || fail "sliding with the film on the $on: the run failed (see $l)"
-setup=$(grep "^Wall lubrication: on the $on, mu = " "$l/log.spheroidFoam") || fail "film ($on): not set up (see $l)"
+setup=$(grep "^Wall lubrication: on the $on, mu = " "$l/log.spheroidFoam") || fail "film ($on, $part): not set up (see $l)"
 echo "$setup"
 # mu = rho nu (1000 x 1e-6), minGap = range/10, d_P = h/2 = 3 um on the 6 um cells
 echo "$setup" | awk '{ ok = ($8 == 0.001 && $12 == 3e-07 && ($17 - 3e-6)^2 < 1e-20 && ($19 - 3e-6)^2 < 1e-20)
-    exit !ok }' || fail "film ($on): not mu = 0.001 Pa s, minGap 3e-07 m, d_P 3e-06 m throughout"
-pass "film ($on): mu = rho nu, minGap = range/10, d_P = h/2 on every wall face"
+    exit !ok }' || fail "film ($on, $part): not mu = 0.001 Pa s, minGap 3e-07 m, d_P 3e-06 m throughout"
+pass "film ($on, $part): mu = rho nu, minGap = range/10, d_P = h/2 on every wall face"
 # "Spheroid: wall film force (Fx Fy Fz) N on n vertices"
 sed -n 's/^Spheroid: wall film force (\([^ ]*\) [^)]*) N on \([0-9]*\) vertices/\1 \2/p' \
     "$l/log.spheroidFoam" > "$l/film.dat"
 nFilm=$(awk '$2 > m { m = $2 } END { print m + 0 }' "$l/film.dat")
 worst=$(awk '$2 > 0 && (w == "" || $1 > w) { w = $1 } END { print (w == "" ? 1 : w) }' "$l/film.dat")
-assertLess 0 "$nFilm" "film ($on): shell vertices came into the film (up to $nFilm)"
-assertLess "$worst" 0 "film ($on): its force along x opposes the sliding at every step with vertices in it (largest Fx [N])"
+assertLess 0 "$nFilm" "film ($on, $part): shell vertices came into the film (up to $nFilm)"
+assertLess "$worst" 0 "film ($on, $part): its force along x opposes the sliding at every step with vertices in it (largest Fx [N])"
 dxFilm=$(dx "$l"); dxDry=$(dx "$c")
-echo "centroid x travel: $dxDry m with the contact alone, $dxFilm m with the film on the $on"
-assertLess "$dxFilm" "$dxDry" "film ($on): the shell slides less far along the wall [m]"
+echo "centroid x travel: $dxDry m with the contact alone, $dxFilm m with the film on the $on, resolved part $part"
+assertLess "$dxFilm" "$dxDry" "film ($on, $part): the shell slides less far along the wall [m]"
 done

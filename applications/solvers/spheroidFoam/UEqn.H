@@ -43,6 +43,7 @@ if (dragCoeff)
 if (wallFilmCoeff)
 {
     UEqn += fvm::Sp(wallFilmCoeff(), U);
+    UEqn -= wallFilmSource();
 }
 
 UEqn.relax();

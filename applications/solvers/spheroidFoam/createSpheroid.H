@@ -36,11 +36,25 @@ if (spheroid && spheroid->implicitDrag())
 // With the wall film on the fluid (wall { lubrication { actsOn fluid; } }),
 // the coefficient beta_w [1/s] of the momentum sink beta_w U (UEqn.H)
 autoPtr<volScalarField> wallFilmCoeff;
+autoPtr<volVectorField> wallFilmSource;
 if (spheroid && spheroid->wallFilmOnFluid())
 {
     wallFilmCoeff.reset
     (
         newSpheroidField("wallFilmCoeff", inv(dimTime), IOobject::NO_WRITE)
+    );
+    wallFilmSource.reset
+    (
+        new volVectorField
+        (
+            IOobject
+            (
+                "wallFilmSource", runTime.timeName(), mesh,
+                IOobject::NO_READ, IOobject::NO_WRITE
+            ),
+            mesh,
+            dimensionedVector(dimAcceleration, Zero)
+        )
     );
     Info<< "Wall film: the momentum sink beta_w U under the shell vertices"
         << " near the walls" << nl << endl;

@@ -12,7 +12,10 @@ if (spheroid)
     }
     if (wallFilmCoeff)
     {
-        spheroid->wallFilmCoefficient(wallFilmCoeff.ref());
+        spheroid->wallFilmCoefficient
+        (
+            U, wallFilmCoeff.ref(), wallFilmSource.ref()
+        );
     }
 
     if (nuMix)

@@ -285,7 +285,14 @@ public:
         //  delta_h(x - X^n_i)/rho [1/s] (gamma_i of the vertices at
         //  X^{n+1}, spread with the stencil of X^n, as the drag), for the
         //  momentum sink beta_w U
-        void wallFilmCoefficient(volScalarField& beta) const;
+        //  (with resolvedPart measured: beta_w of the whole film and the
+        //  source of the mesh's part, sum_i mu a_i u_P,t/d_P delta_h/rho)
+        void wallFilmCoefficient
+        (
+            const volVectorField& U,
+            volScalarField& beta,
+            volVectorField& source
+        ) const;
 
         //- Indicator of the interior: 1 inside, 0 outside, smoothed over
         //  the kernel width (cells in the shell's bounding box only)

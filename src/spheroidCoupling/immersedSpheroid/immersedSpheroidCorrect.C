@@ -136,13 +136,28 @@ bool Foam::immersedSpheroid::wallFilmOnFluid() const
 }
 
 
-void Foam::immersedSpheroid::wallFilmCoefficient(volScalarField& beta) const
+void Foam::immersedSpheroid::wallFilmCoefficient
+(
+    const volVectorField& U,
+    volScalarField& beta,
+    volVectorField& source
+) const
 {
     beta.primitiveFieldRef() = 0;   // spread() corrects the boundaries
+    source.primitiveFieldRef() = Zero;
     const label nv = model_->numShell();
     Eigen::VectorXd gamma;
     dpd::Points normal;
-    wall_->filmFriction(model_->positions(), nv, gamma, normal);
+    vectorField resolved;
+    const bool measured = wall_->measuredResolved();
+    if (measured)
+    {
+        wall_->updateWallVelocity(U);
+    }
+    wall_->filmFriction
+    (
+        model_->positions(), nv, gamma, normal, measured ? &resolved : nullptr
+    );
     const scalar unit = params_.units.frictionToSI(1)/rho_;
     scalarField c(nv);
     forAll(c, i)
@@ -150,6 +165,10 @@ void Foam::immersedSpheroid::wallFilmCoefficient(volScalarField& beta) const
         c[i] = unit*gamma[i];
     }
     stencil_->spread(c, beta);
+    if (measured)
+    {
+        stencil_->spread(vectorField(resolved/rho_), source);
+    }
 }
 
 

@@ -30,7 +30,11 @@ Foam::spheroidWallContact::spheroidWallContact
     shellTriangles_(shellTriangles),
     vertexArea_(),
     searchRadius_(0),
-    filmOnFluid_(false)
+    filmOnFluid_(false),
+    measuredResolved_(false),
+    localTriPatch_(),
+    localTriFace_(),
+    wallCellU_()
 {
     using namespace spheroidFoam;
     checkEntries(dict, {"patches", "range", "strength", "lubrication"});
@@ -73,6 +77,7 @@ Foam::spheroidWallContact::spheroidWallContact
     DynamicList<point> pts;
     DynamicList<label> region;
     DynamicList<scalar> cellDist;
+    DynamicList<label> triPatch, triFace;
     for (const label patchi : patchIDs)
     {
         const polyPatch& pp = pbm[patchi];
@@ -91,9 +96,14 @@ Foam::spheroidWallContact::spheroidWallContact
                 pts.append(mp[f[k + 1]]);
                 region.append(patchi);
                 cellDist.append(dP);
+                triPatch.append(patchi);
+                triFace.append(facei);
             }
         }
     }
+
+    localTriPatch_.transfer(triPatch);
+    localTriFace_.transfer(triFace);
 
     // Every processor gets all of them, in processor order
     List<pointField> allPts(Pstream::nProcs());

@@ -43,6 +43,14 @@ Description
       the momentum equation (spheroidFoam's UEqn.H; isotropic: it damps
       the normal motion under the vertex too, which the squeeze film
       resists even more). The membrane follows the fluid it is coupled to.
+      With \c resolvedPart measured (fluid only) the subtracted part is not
+      assumed (mu v/d_P: the wall cell moving with the shell) but taken
+      from the wall cell's velocity u_P: the sink takes the film's whole
+      mu a_i/d_i and the source sum_i mu a_i u_P,t/d_P delta_h/rho gives
+      back the wall shear the mesh already has there (the wall cells'
+      velocities gathered from every processor each fluid step). Measured
+      in tutorials/spheroidConstriction: the transit speed on 13k and
+      51.6k cells agrees to 0.35 % (2 % assumed, 4 % without the film).
     - \c membrane: the force -gamma_i (I - n n) v_i, with its thermal noise,
       on the shell vertices. With the frictional coupling the fluid at the
       vertex then slips through the membrane by gamma_i v_i/zeta, a large
@@ -59,6 +67,7 @@ Usage
         lubrication                     // optional: default none
         {
             actsOn      fluid;          // fluid | membrane; default fluid
+            resolvedPart measured;      // assumed | measured; default assumed
             minGap      2e-7;           // [m] optional: default range/10
             thermalNoise true;          // (membrane) optional: default true
         }
@@ -71,6 +80,7 @@ Usage
         strength | force at contact, d = 0 [N]              | yes |
         lubrication | sub-grid film shear (above)           | no  | none
         actsOn   | fluid or membrane (above)                | no  | fluid
+        resolvedPart | assumed or measured (fluid only, above) | no | assumed
         minGap   | gap below which the film friction stays that of minGap [m] | no | range/10
         thermalNoise | the film friction's random force (membrane) | no | true
     \endtable
@@ -139,6 +149,16 @@ class spheroidWallContact
         //- The film's friction a momentum sink of the fluid (else a force
         //  on the shell vertices)
         bool filmOnFluid_;
+
+        //- resolvedPart measured: the mesh's part is mu u_P/d_P with the
+        //  wall cell's velocity u_P (else mu v/d_P, assumed)
+        bool measuredResolved_;
+
+        //- This processor's wall triangles: their patch and patch face
+        labelList localTriPatch_, localTriFace_;
+
+        //- Per wall triangle (all processors): its cell's velocity [m/s]
+        mutable vectorField wallCellU_;
 
 
     // Private Member Functions
@@ -224,8 +244,18 @@ public:
             const dpd::Points& x,
             const label nShell,
             Eigen::VectorXd& gamma,
-            dpd::Points& normal
+            dpd::Points& normal,
+            vectorField* resolvedForce = nullptr
         ) const;
+
+        //- Whether the resolved part is measured (resolvedPart measured)
+        bool measuredResolved() const
+        {
+            return filmOnFluid() && measuredResolved_;
+        }
+
+        //- Gather the wall cells' velocity (resolvedPart measured)
+        void updateWallVelocity(const volVectorField& U) const;
 
         //- Add the wall forces on the shell vertices 0..nShell-1 at x with
         //  velocities v (model units) to f (model units), the film's noise

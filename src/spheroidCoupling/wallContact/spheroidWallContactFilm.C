@@ -1,6 +1,7 @@
 #include "spheroidWallContact.H"
 #include "spheroidEntryChecks.H"
 #include "checkEntries.H"
+#include "volFields.H"
 
 // The sub-grid wall film (lubrication sub-dictionary): its set-up and the
 // friction per vertex
@@ -23,7 +24,19 @@ void Foam::spheroidWallContact::readLubrication
             << exit(FatalIOError);
     }
     const dictionary& dict = wallDict.subDict("lubrication");
-    checkEntries(dict, {"actsOn", "minGap", "thermalNoise"});
+    checkEntries(dict, {"actsOn", "minGap", "thermalNoise", "resolvedPart"});
+    const word resolved
+    (
+        dict.getOrDefault<word>("resolvedPart", "assumed", keyType::LITERAL)
+    );
+    if (resolved != "assumed" && resolved != "measured")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'resolvedPart' " << resolved << " in " << dict.name()
+            << ": expected assumed (mu v/d_P) or measured (mu u_P/d_P)"
+            << exit(FatalIOError);
+    }
+    measuredResolved_ = (resolved == "measured");
     const word actsOn(dict.getOrDefault<word>("actsOn", "fluid", keyType::LITERAL));
     if (actsOn != "fluid" && actsOn != "membrane")
     {
@@ -34,6 +47,13 @@ void Foam::spheroidWallContact::readLubrication
             << " shell vertices)" << exit(FatalIOError);
     }
     filmOnFluid_ = (actsOn == "fluid");
+    if (measuredResolved_ && !filmOnFluid_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'resolvedPart' measured in " << dict.name()
+            << " needs actsOn fluid (the wall cells' velocity enters the"
+            << " fluid's momentum equation)" << exit(FatalIOError);
+    }
     if (mu <= 0)
     {
         FatalIOErrorInFunction(dict)
@@ -75,7 +95,8 @@ void Foam::spheroidWallContact::readLubrication
         << " Pa s, minGap " << minGap
         << " m, wall cell distances " << min(cellDistance_) << " to "
         << max(cellDistance_) << " m, thermal noise "
-        << (noise ? "on" : "off") << ", m/gamma at minGap "
+        << (noise ? "on" : "off") << ", resolved part " << resolved
+        << ", m/gamma at minGap "
         << tau/params.timeStep << " DPD steps" << nl;
 }
 
@@ -87,11 +108,18 @@ Foam::label Foam::spheroidWallContact::filmFriction
     const dpd::Points& x,
     const label nShell,
     Eigen::VectorXd& gamma,
-    dpd::Points& normal
+    dpd::Points& normal,
+    vectorField* resolvedForce
 ) const
 {
     gamma.setZero(nShell);
     normal.setZero(3, nShell);
+    if (resolvedForce)
+    {
+        resolvedForce->setSize(nShell);
+        *resolvedForce = Zero;
+    }
+    const bool measured = resolvedForce && measuredResolved();
     const dpd::WallLubrication* lub = lubrication_.get();
     if (!lub)
     {
@@ -109,12 +137,48 @@ Foam::label Foam::spheroidWallContact::filmFriction
         const scalar d = distance(X, searchRadius_, dir, t);
         if (t >= 0)
         {
-            gamma[i] = lub->friction(vertexArea_[i], d/L, cellDistance_[t]/L);
+            const scalar dP = cellDistance_[t]/L;
+            gamma[i] = lub->friction(vertexArea_[i], d/L, dP);
             normal.col(i) = dpd::Vec3(dir.x(), dir.y(), dir.z());
             nFilm += (gamma[i] > 0);
+            if (measured && gamma[i] > 0)
+            {
+                // the whole film's mu a/d; the mesh's part returned as the
+                // force mu a u_P,t/d_P [N] it already puts on the wall
+                const scalar resolved = lub->viscosity*vertexArea_[i]/dP;
+                gamma[i] += resolved;
+                const vector& uP = wallCellU_[t];
+                (*resolvedForce)[i] =
+                    units_.frictionToSI(resolved)*(uP - (uP & dir)*dir);
+            }
         }
     }
     return nFilm;
+}
+
+
+void Foam::spheroidWallContact::updateWallVelocity
+(
+    const volVectorField& U
+) const
+{
+    vectorField local(localTriPatch_.size());
+    label patchi = -1;
+    vectorField UP;
+    forAll(local, k)
+    {
+        if (localTriPatch_[k] != patchi)
+        {
+            patchi = localTriPatch_[k];
+            UP = U.boundaryField()[patchi].patchInternalField();
+        }
+        local[k] = UP[localTriFace_[k]];
+    }
+    List<vectorField> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = local;
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    wallCellU_ = ListListOps::combine<vectorField>(all, accessOp<vectorField>());
 }
 
 
