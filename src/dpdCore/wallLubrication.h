@@ -12,6 +12,9 @@
 //     mu u_P / dP), so only the difference is added:
 //
 //         gamma = mu a (1/max(d, dMin) - 1/dP)      for d < dP, else 0
+//
+//     (film(a, d) = mu a/max(d, dMin) is the whole film's friction, for a
+//     caller that measures the resolved part instead of assuming it.)
 //         F     = -gamma (I - n n) v + sqrt(2 gamma kBT / dt) (I - n n) xi
 //
 //     xi standard normal per component (counterRng.h, stream
@@ -36,7 +39,7 @@
 //
 // Usage (model units)
 //     WallLubrication lub{mu, dMin, kBT, dt};
-//     double gamma = lub.friction(a, d, dP);
+//     double gamma = lub.friction(a, d, dP);  // or lub.film(a, d)
 //     lub.addForce(gamma, n, v, xi, f);       // f += F of one vertex
 //
 //     entry     | description                                  | default
@@ -66,7 +69,12 @@ struct WallLubrication {
   // distance from the wall face to its cell centre.
   double friction(double area, double d, double dP) const {
     if (d >= dP) return 0.0;
-    return viscosity * area * (1.0 / std::max(d, minGap) - 1.0 / dP);
+    return film(area, d) - viscosity * area / dP;
+  }
+
+  // The whole film's mu a/max(d, dMin), nothing subtracted.
+  double film(double area, double d) const {
+    return viscosity * area / std::max(d, minGap);
   }
 
   // The largest gamma for area a (d <= minGap, dP -> infinity).

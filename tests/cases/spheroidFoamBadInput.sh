@@ -69,6 +69,12 @@ expectFail lubricationResolvedPart "$walled;
 expectFail lubricationMeasuredOnMembrane "$walled;
     foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { actsOn membrane; resolvedPart measured; } }' $sp >/dev/null" \
     "resolvedPart' measured" "needs actsOn fluid"
+expectFail lubricationMaxGap "$walled;
+    foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { minGap 2e-7; maxGap 1e-7; } }' $sp >/dev/null" \
+    "Entry 'maxGap' 1e-07 m" "expected more than minGap 2e-07 m"
+expectFail lubricationNoiseOnFluid "$walled;
+    foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { actsOn fluid; thermalNoise true; } }' $sp >/dev/null" \
+    "Entry 'thermalNoise'" "applies to actsOn membrane only"
 expectFail tooStiff "foamDictionary -entry coupling/relaxationTime -set 1e-7 $sp >/dev/null" \
     "relaxation time" "below 2 x the DPD time step"
 expectFail implicitNotBool "foamDictionary -entry coupling/implicitFluidDrag -add maybe $sp >/dev/null" \

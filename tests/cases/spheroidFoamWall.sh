@@ -8,10 +8,11 @@
 # mesh), so the test would see a contact that does nothing. The sub-grid
 # film (wall { lubrication }), on the fluid (the default) with the
 # resolved part assumed and measured, and on the membrane (without its
-# noise): launched along the wall as well as at it,
+# noise), and on the fluid, measured, to maxGap = 6 um = 2 d_P (more
+# vertices in it than to d_P): launched along the wall as well as at it,
 # the shell meets the film (vertices with d below the wall cells' d_P =
 # 3 um), whose force opposes the sliding at every step, and it slides less
-# far than with the contact alone. About 2 min.
+# far than with the contact alone. About 3 min.
 . "$(dirname "$0")/caseTestFunctions"
 
 setUp() {  # setUp <case> <wall dict or none> [velocity]
@@ -48,11 +49,13 @@ c=$(copyTutorial spheroidBox spheroidFoamWall.slide)
 (setUp "$c" "{ range 3e-6; strength 1e-9; }" "$slide" && spheroidFoam > log.spheroidFoam 2>&1) \
     || fail "sliding, contact only: the run failed (see $c)"
 dx() { awk '!/^#/ { if (x0 == "") x0 = $2; x = $2 } END { print x - x0 }' "$1/postProcessing/spheroid/0/spheroid.dat"; }
-for variant in fluid:assumed fluid:measured membrane:assumed
+for variant in fluid:assumed fluid:measured membrane:assumed fluid:measured:6e-06
 do
-on=${variant%:*}; part=${variant#*:}
-l=$(copyTutorial spheroidBox spheroidFoamWall.film.$on.$part)
-(setUp "$l" "{ range 3e-6; strength 1e-9; lubrication { actsOn $on; resolvedPart $part; thermalNoise false; } }" "$slide" \
+IFS=: read -r on part maxGap <<< "$variant"
+l=$(copyTutorial spheroidBox spheroidFoamWall.film.$on.$part${maxGap:+.$maxGap})
+noise=""; [ "$on" = membrane ] && noise="thermalNoise false;"   # the fluid's film has none
+gap=""; [ -n "$maxGap" ] && gap="maxGap $maxGap;"
+(setUp "$l" "{ range 3e-6; strength 1e-9; lubrication { actsOn $on; resolvedPart $part; $noise $gap } }" "$slide" \
     && spheroidFoam > log.spheroidFoam 2>&1) || fail "sliding with the film on the $on: the run failed (see $l)"
 setup=$(grep "^Wall lubrication: on the $on, mu = " "$l/log.spheroidFoam") || fail "film ($on, $part): not set up (see $l)"
 echo "$setup"
@@ -66,6 +69,16 @@ sed -n 's/^Spheroid: wall film force (\([^ ]*\) [^)]*) N on \([0-9]*\) vertices/
 nFilm=$(awk '$2 > m { m = $2 } END { print m + 0 }' "$l/film.dat")
 worst=$(awk '$2 > 0 && (w == "" || $1 > w) { w = $1 } END { print (w == "" ? 1 : w) }' "$l/film.dat")
 assertLess 0 "$nFilm" "film ($on, $part): shell vertices came into the film (up to $nFilm)"
+if [ -n "$maxGap" ]
+then
+    # the film to maxGap = 2 d_P: the vertices between d_P and maxGap join it
+    echo "$setup" | grep -q "the film where d < maxGap $maxGap m" \
+        || fail "film ($on, $part, maxGap $maxGap): not set up to maxGap (see $l)"
+    assertLess "$nFilmDP" "$nFilm" "film ($on, $part): more vertices in the film to maxGap $maxGap m than to d_P = 3 um (largest counts)"
+elif [ "$on:$part" = fluid:measured ]
+then
+    nFilmDP=$nFilm
+fi
 assertLess "$worst" 0 "film ($on, $part): its force along x opposes the sliding at every step with vertices in it (largest Fx [N])"
 dxFilm=$(dx "$l"); dxDry=$(dx "$c")
 echo "centroid x travel: $dxDry m with the contact alone, $dxFilm m with the film on the $on, resolved part $part"

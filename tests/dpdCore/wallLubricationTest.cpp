@@ -31,6 +31,21 @@ TEST(WallLubrication, CouetteFilmLessTheResolvedPart) {
   EXPECT_GT(lub.friction(a, 1.0, dP), lub.friction(a, 2.0, dP));
 }
 
+// The whole film (resolved part measured by the caller): Couette mu a/d at
+// any d, bounded at minGap, and the corrected friction is it less mu a/dP.
+TEST(WallLubrication, WholeFilmAtAnyThickness) {
+  const WallLubrication lub{1.2e-3, 0.1, 0.0, 1.0};
+  const double a = 2.0, dP = 3.0;
+  for (const double d : {0.5, 2.9, 3.0, 3.5, 8.0}) {
+    EXPECT_NEAR(lub.film(a, d), 1.2e-3 * a / d, 1e-15) << "d = " << d;
+  }
+  EXPECT_NEAR(lub.film(a, 0.01), lub.maxFriction(a), 1e-15);
+  EXPECT_NEAR(lub.friction(a, 1.25, dP), lub.film(a, 1.25) - 1.2e-3 * a / dP, 1e-15);
+  // beyond dP the film still shears (the corrected form gives nothing)
+  EXPECT_GT(lub.film(a, 3.5), 0.0);
+  EXPECT_EQ(lub.friction(a, 3.5, dP), 0.0);
+}
+
 TEST(WallLubrication, TangentialOnlyAndOpposingTheSliding) {
   const WallLubrication lub{1.0, 0.1, 0.0, 1.0};
   const Vec3 n = Vec3(1.0, 2.0, -2.0) / 3.0;

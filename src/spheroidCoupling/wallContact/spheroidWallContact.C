@@ -30,6 +30,7 @@ Foam::spheroidWallContact::spheroidWallContact
     shellTriangles_(shellTriangles),
     vertexArea_(),
     searchRadius_(0),
+    maxGap_(0),
     filmOnFluid_(false),
     measuredResolved_(false),
     localTriPatch_(),
@@ -228,7 +229,7 @@ Foam::label Foam::spheroidWallContact::addForces
             f(2, i) += F*dir.z();
             ++nContact;
         }
-        if (lub && t >= 0)
+        if (lub && t >= 0 && inFilm(d, t))
         {
             const scalar gamma =
                 lub->friction(vertexArea_[i], d/L, cellDistance_[t]/L);

@@ -35,7 +35,7 @@ Description
     which the mesh already resolves the wall shear. mu = rho nu of
     constant/transportProperties, a_i the vertex's third of its triangles.
     Without it, a film thinner than the wall cells (the contact keeps about
-    0.3 range) is sheared as if it were d_P thick, and a spheroid sliding
+    0.75 range) is sheared as if it were d_P thick, and a spheroid sliding
     along the walls is carried faster the coarser the mesh
     (tutorials/spheroidConstriction, "Mesh independence"). Where it acts:
     - \c fluid (default): a momentum sink of the fluid,
@@ -51,6 +51,17 @@ Description
       velocities gathered from every processor each fluid step). Measured
       in tutorials/spheroidConstriction: the transit speed on 13k and
       51.6k cells agrees to 0.35 % (2 % assumed, 4 % without the film).
+      Where the film ends: without \c maxGap, at d_P (the corrected friction
+      vanishes there). But a wall cell as thin as the film does not resolve
+      it either: the kernel smooths the membrane's velocity over its width
+      h, so the wall cell's velocity u_P at the membrane's distance is well
+      below the membrane's (measured on 177k cells in the constriction: u_P
+      = 0.110 mm/s at 3.0 um from the wall under contact vertices moving at
+      0.185 mm/s), and the wall shear mu u_P/d_P falls short of the film's
+      mu v/d. With \c maxGap (resolvedPart measured) the film is every
+      vertex with d < maxGap, whatever d_P: the sink mu a_i/d_i and the
+      source that cancels the mesh's own wall shear there act on every
+      mesh alike.
     - \c membrane: the force -gamma_i (I - n n) v_i, with its thermal noise,
       on the shell vertices. With the frictional coupling the fluid at the
       vertex then slips through the membrane by gamma_i v_i/zeta, a large
@@ -69,6 +80,7 @@ Usage
             actsOn      fluid;          // fluid | membrane; default fluid
             resolvedPart measured;      // assumed | measured; default assumed
             minGap      2e-7;           // [m] optional: default range/10
+            maxGap      4e-6;           // [m] optional: default d_P
             thermalNoise true;          // (membrane) optional: default true
         }
     }
@@ -82,7 +94,8 @@ Usage
         actsOn   | fluid or membrane (above)                | no  | fluid
         resolvedPart | assumed or measured (fluid only, above) | no | assumed
         minGap   | gap below which the film friction stays that of minGap [m] | no | range/10
-        thermalNoise | the film friction's random force (membrane) | no | true
+        maxGap   | the film's largest thickness: vertices nearer the wall are in it (assumed: and nearer than d_P) [m] | no | d_P of each wall face
+        thermalNoise | the film friction's random force (membrane only: an error with fluid) | no | true
     \endtable
 
 SourceFiles
@@ -143,8 +156,13 @@ class spheroidWallContact
         std::vector<dpd::Triangle> shellTriangles_;
         mutable Eigen::VectorXd vertexArea_;
 
-        //- Largest cellDistance_ [m]: the search radius with lubrication
+        //- Largest cellDistance_ or maxGap_ [m]: the search radius with
+        //  lubrication
         scalar searchRadius_;
+
+        //- The film's largest thickness [m] (lubrication maxGap); 0: the
+        //  film ends at each wall face's d_P
+        scalar maxGap_;
 
         //- The film's friction a momentum sink of the fluid (else a force
         //  on the shell vertices)
@@ -162,6 +180,13 @@ class spheroidWallContact
 
 
     // Private Member Functions
+
+        //- Whether a vertex d [m] from wall triangle t is in the film:
+        //  d < maxGap, or without maxGap d < d_P of the triangle's face
+        bool inFilm(const scalar d, const label t) const
+        {
+            return d < (maxGap_ > 0 ? maxGap_ : cellDistance_[t]);
+        }
 
         //- Read the lubrication sub-dictionary; mu [Pa s]
         void readLubrication
@@ -271,7 +296,9 @@ public:
 
         //- The film's friction force [N] at the shell's velocity (without
         //  its noise) at x, v (model units), and the number of vertices in
-        //  the film (d < d_P); zero without lubrication
+        //  the film (d < d_P); zero without lubrication. With the resolved
+        //  part measured: mu a (u_P,t/d_P - v_t/d), u_P of the last
+        //  updateWallVelocity
         vector filmForce
         (
             const dpd::Points& x,

@@ -24,7 +24,10 @@ void Foam::spheroidWallContact::readLubrication
             << exit(FatalIOError);
     }
     const dictionary& dict = wallDict.subDict("lubrication");
-    checkEntries(dict, {"actsOn", "minGap", "thermalNoise", "resolvedPart"});
+    checkEntries
+    (
+        dict, {"actsOn", "minGap", "maxGap", "thermalNoise", "resolvedPart"}
+    );
     const word resolved
     (
         dict.getOrDefault<word>("resolvedPart", "assumed", keyType::LITERAL)
@@ -67,15 +70,38 @@ void Foam::spheroidWallContact::readLubrication
     {
         minGap = getPositive(dict, "minGap", "m");
     }
+    // The film on the fluid is a momentum sink without a random force (the
+    // fluid carries none): a noise switch there would be silently ignored
+    if (filmOnFluid_ && dict.found("thermalNoise", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'thermalNoise' in " << dict.name() << " applies to"
+            << " actsOn membrane only: the film on the fluid has no random"
+            << " force. Remove it, or set actsOn membrane"
+            << exit(FatalIOError);
+    }
+    maxGap_ = 0;
+    if (dict.found("maxGap", keyType::LITERAL))
+    {
+        maxGap_ = getPositive(dict, "maxGap", "m");
+        if (maxGap_ <= minGap)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'maxGap' " << maxGap_ << " m in " << dict.name()
+                << ": expected more than minGap " << minGap << " m (the"
+                << " film lies between them)" << exit(FatalIOError);
+        }
+    }
     const bool noise =
-        dict.getOrDefault<bool>("thermalNoise", true, keyType::LITERAL);
+        !filmOnFluid_
+     && dict.getOrDefault<bool>("thermalNoise", true, keyType::LITERAL);
 
     lubrication_.reset(new dpd::WallLubrication);
     lubrication_->viscosity = units_.viscosityToModel(mu);
     lubrication_->minGap = units_.lengthToModel(minGap);
     lubrication_->kBT = noise ? params.kBT : 0;
     lubrication_->dt = params.timeStep;
-    searchRadius_ = max(range_, max(cellDistance_));
+    searchRadius_ = max(max(range_, max(cellDistance_)), maxGap_);
 
     // The explicit friction's stability bound, as the coupling's: m/gamma
     // of the largest vertex area (1.5 x the mean: the shell stretches) at
@@ -94,10 +120,22 @@ void Foam::spheroidWallContact::readLubrication
     Info<< "Wall lubrication: on the " << actsOn << ", mu = " << mu
         << " Pa s, minGap " << minGap
         << " m, wall cell distances " << min(cellDistance_) << " to "
-        << max(cellDistance_) << " m, thermal noise "
-        << (noise ? "on" : "off") << ", resolved part " << resolved
-        << ", m/gamma at minGap "
-        << tau/params.timeStep << " DPD steps" << nl;
+        << max(cellDistance_) << " m, resolved part " << resolved
+        << ", the film where d < ";
+    if (maxGap_ > 0)
+    {
+        Info<< "maxGap " << maxGap_ << " m";
+    }
+    else
+    {
+        Info<< "d_P";
+    }
+    if (!filmOnFluid_)
+    {
+        Info<< ", thermal noise " << (noise ? "on" : "off")
+            << ", m/gamma at minGap " << tau/params.timeStep << " DPD steps";
+    }
+    Info<< nl;
 }
 
 
@@ -135,22 +173,25 @@ Foam::label Foam::spheroidWallContact::filmFriction
         label t;
         const point X(L*x(0, i), L*x(1, i), L*x(2, i));
         const scalar d = distance(X, searchRadius_, dir, t);
-        if (t >= 0)
+        if (t >= 0 && inFilm(d, t))
         {
             const scalar dP = cellDistance_[t]/L;
-            gamma[i] = lub->friction(vertexArea_[i], d/L, dP);
             normal.col(i) = dpd::Vec3(dir.x(), dir.y(), dir.z());
-            nFilm += (gamma[i] > 0);
-            if (measured && gamma[i] > 0)
+            if (measured)
             {
                 // the whole film's mu a/d; the mesh's part returned as the
                 // force mu a u_P,t/d_P [N] it already puts on the wall
+                gamma[i] = lub->film(vertexArea_[i], d/L);
                 const scalar resolved = lub->viscosity*vertexArea_[i]/dP;
-                gamma[i] += resolved;
                 const vector& uP = wallCellU_[t];
                 (*resolvedForce)[i] =
                     units_.frictionToSI(resolved)*(uP - (uP & dir)*dir);
             }
+            else
+            {
+                gamma[i] = lub->friction(vertexArea_[i], d/L, dP);
+            }
+            nFilm += (gamma[i] > 0);
         }
     }
     return nFilm;
@@ -192,7 +233,10 @@ Foam::vector Foam::spheroidWallContact::filmForce
 {
     Eigen::VectorXd gamma;
     dpd::Points normal;
-    nFilm = filmFriction(x, nShell, gamma, normal);
+    vectorField resolved;
+    const bool measured = measuredResolved();
+    nFilm =
+        filmFriction(x, nShell, gamma, normal, measured ? &resolved : nullptr);
     dpd::Vec3 F(dpd::Vec3::Zero());
     for (label i = 0; i < nShell; ++i)
     {
@@ -202,7 +246,11 @@ Foam::vector Foam::spheroidWallContact::filmForce
         );
     }
     const scalar unit = units_.forceToSI(1);
-    return vector(unit*F.x(), unit*F.y(), unit*F.z());
+    // measured: the whole film's friction less the mesh's own wall shear
+    // at the wall cells' last velocity (updateWallVelocity)
+    return
+        vector(unit*F.x(), unit*F.y(), unit*F.z())
+      + (measured ? sum(resolved) : vector(Zero));
 }
 
 
