@@ -81,7 +81,8 @@ Usage
             resolvedPart measured;      // assumed | measured; default assumed
             minGap      2e-7;           // [m] optional: default range/10
             maxGap      4e-6;           // [m] optional: default d_P
-            thermalNoise true;          // (membrane) optional: default true
+            // thermalNoise true;       // actsOn membrane only (an error
+                                        // with fluid): default true
         }
     }
     \endverbatim
@@ -296,7 +297,7 @@ public:
 
         //- The film's friction force [N] at the shell's velocity (without
         //  its noise) at x, v (model units), and the number of vertices in
-        //  the film (d < d_P); zero without lubrication. With the resolved
+        //  the film (inFilm); zero without lubrication. With the resolved
         //  part measured: mu a (u_P,t/d_P - v_t/d), u_P of the last
         //  updateWallVelocity
         vector filmForce
