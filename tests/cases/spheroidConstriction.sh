@@ -13,9 +13,10 @@
 # - serial and 2 ranks give the same mean-strain history.
 # Measured 22 Dec 2026 (the case's implicit fluid drag, zeta 3e-7 kg/s,
 # Q = 1e-11 m3/s, the wall film on the fluid with its resolved part
-# measured; idle machine: 32 s in all): volume 9.5e-6, smallest clearance
-# 2.23e-6 m (range 4e-6 m), up to 79 vertices in the film,
-# serial vs parallel strain 6.1e-5 relative, centroid 4.4e-10 m.
+# measured, to maxGap 4e-6 m; 32 s in all on the idle machine): volume
+# 9.4e-6, smallest clearance 2.16e-6 m (range 4e-6 m), up to 22 vertices
+# in the film (79 when it ended at d_P, 7.7 um on this mesh), serial vs
+# parallel strain 6.2e-5 relative, centroid 4.2e-10 m.
 . "$(dirname "$0")/caseTestFunctions"
 
 serial=$(copyTutorial spheroidConstriction spheroidConstriction.serial)
