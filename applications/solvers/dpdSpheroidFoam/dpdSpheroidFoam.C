@@ -89,17 +89,11 @@ int main(int argc, char *argv[])
     {
         spheroid.advance();
 
-        // SIGTERM/SIGINT: this step is written, then the run stops
+        // SIGTERM/SIGINT: this step is written, then the run stops. The
+        // spheroid writes last: its marker says the time is complete
         const label stopSig = stopRequest.received();
-        if (stopSig)
-        {
-            runTime.writeNow();
-        }
+        stopSig ? runTime.writeNow() : runTime.write();
         spheroid.write();
-        if (!stopSig)
-        {
-            runTime.write();
-        }
         spheroid.report();
 
         if (stopSig)

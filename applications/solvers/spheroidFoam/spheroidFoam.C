@@ -95,6 +95,7 @@ int main(int argc, char *argv[])
     spheroidFoam::checkParallelLaunch(args);
     spheroidFoam::checkControlDict(args);   // before Time divides by them
     #include "createTime.H"
+    immersedSpheroid::checkStartTime(runTime);  // a write cut short
     #include "createMesh.H"
     #include "createControl.H"
     #include "createTimeControls.H"
@@ -153,7 +154,8 @@ int main(int argc, char *argv[])
             spheroid->report(U);
         }
 
-        // SIGTERM/SIGINT: this step is written, then the run stops
+        // SIGTERM/SIGINT: this step is written, then the run stops. The
+        // spheroid writes last: its marker says the time is complete
         const label stopSig = stopRequest.received();
         stopSig ? runTime.writeNow() : runTime.write();
 

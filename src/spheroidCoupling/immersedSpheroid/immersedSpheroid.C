@@ -429,6 +429,7 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
             data_->setReference(model_->shell(), model_->topology());
         }
         writeAll();
+        spheroidState::markComplete(runTime_);
     }
 
     model_->setExternalForce
@@ -460,6 +461,19 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
             << P.z() << " 0 0 0 0 0 0" << nl;
     }
     Info<< endl;
+}
+
+
+void Foam::immersedSpheroid::checkStartTime(const Time& runTime)
+{
+    const fileName file
+    (
+        runTime.globalPath()/runTime.constant()/"spheroidProperties"
+    );
+    if (isFile(file) || isFile(file + ".gz"))
+    {
+        spheroidState::continues(runTime, {"coupling"});
+    }
 }
 
 

@@ -304,6 +304,11 @@ public:
         //  constant/spheroidProperties
         static autoPtr<immersedSpheroid> New(Time& runTime, const fvMesh& mesh);
 
+        //- Before the fluid fields are read: refuse a start time that a
+        //  kill cut short, naming the last complete one (a case with
+        //  constant/spheroidProperties; spheroidState::continues)
+        static void checkStartTime(const Time& runTime);
+
 
     //- Destructor
     ~immersedSpheroid();

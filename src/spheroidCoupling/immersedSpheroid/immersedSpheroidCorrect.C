@@ -155,6 +155,7 @@ void Foam::immersedSpheroid::correct
         runTime_.setTime(runTime_.value() - deltaT_, runTime_.timeIndex() - 1);
         writeAll();
         runTime_.writeNow();
+        spheroidState::markComplete(runTime_);
 
         FatalErrorInFunction
             << "The DPD spheroid became unstable in the fluid step to t = "

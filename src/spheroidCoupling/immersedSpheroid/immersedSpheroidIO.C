@@ -239,6 +239,9 @@ void Foam::immersedSpheroid::write()
             << exit(FatalError);
     }
     writeAll();
+
+    // After runTime.write() (the solver's order): the time's last file
+    spheroidState::markComplete(runTime_);
 }
 
 

@@ -138,6 +138,7 @@ void Foam::dpdSpheroid::createModel()
             << startName << nl;
         data_->setReference(model_->shell(), model_->topology());
         writeAll();
+        spheroidState::markComplete(runTime_);
         return;
     }
 

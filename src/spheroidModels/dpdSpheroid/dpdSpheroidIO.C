@@ -84,6 +84,7 @@ Foam::word Foam::dpdSpheroid::writeLastGood()
 
     // uniform/time with the exact time value, for startFrom latestTime
     runTime_.writeNow();
+    spheroidState::markComplete(runTime_);
 
     return runTime_.timeName();
 }
@@ -125,6 +126,9 @@ void Foam::dpdSpheroid::write()
     }
 
     writeAll();
+
+    // After runTime.write() (the solver's order): the time's last file
+    spheroidState::markComplete(runTime_);
 }
 
 

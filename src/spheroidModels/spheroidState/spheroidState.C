@@ -30,10 +30,13 @@ License
 #include "IOdictionary.H"
 #include "vectorIOField.H"
 #include "OSspecific.H"
+#include "OFstream.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 const Foam::word Foam::spheroidState::dirName("spheroid");
+
+const Foam::word Foam::spheroidState::markerName("complete");
 
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -114,7 +117,32 @@ dpd::Points readPoints
 
 bool Foam::spheroidState::found(const Time& runTime, const word& timeName)
 {
-    return isFile(runTime.path()/timeName/dirName/"state");
+    const fileName dir(runTime.path()/timeName/dirName);
+    return isFile(dir/"state") && isFile(dir/markerName);
+}
+
+
+void Foam::spheroidState::markComplete(const Time& runTime)
+{
+    const fileName dir(runTime.path()/runTime.timeName()/dirName);
+    const fileName tmp(dir/markerName + ".tmp");
+    {
+        OFstream os(tmp);
+        os  << "// " << runTime.timeName() << " s: the fluid fields and the"
+            << " spheroid files of this time are complete" << nl
+            << "time " << runTime.timeName() << ';' << endl;
+        if (!os.good())
+        {
+            FatalErrorInFunction
+                << "Cannot write " << tmp << exit(FatalError);
+        }
+    }
+    if (!Foam::mv(tmp, dir/markerName))
+    {
+        FatalErrorInFunction
+            << "Cannot rename " << tmp << " to " << dir/markerName
+            << exit(FatalError);
+    }
 }
 
 
@@ -126,6 +154,7 @@ bool Foam::spheroidState::continues
 {
     wordList files({"positions", "velocities", "forces", "state"});
     files.append(extraFiles);
+    files.append(markerName);
 
     // The files of a state missing in time directory t of this processor
     const auto missing = [&](const word& t)
@@ -149,11 +178,12 @@ bool Foam::spheroidState::continues
     }
 
     // The master's times, latest first: the last complete one and whether
-    // the case has a spheroid's history at all
+    // the case has a spheroid's history at other times (files at the start
+    // time alone are a first write cut short: a fresh start replaces them)
     instantList times(runTime.times());
     Pstream::scatter(times);
     word last;
-    bool history = returnReduce(isDir(runTime.path()/start/dirName), orOp<bool>());
+    bool history = false;
     forAllReverse(times, i)
     {
         const word& t = times[i].name();
@@ -173,6 +203,12 @@ bool Foam::spheroidState::continues
     }
     if (!history)
     {
+        if (returnReduce(isDir(runTime.path()/start/dirName), orOp<bool>()))
+        {
+            Info<< "The spheroid files in " << start << "/" << dirName
+                << " are a first write cut short (no other time has a"
+                << " spheroid): a fresh spheroid replaces them" << nl;
+        }
         return false;
     }
 
@@ -206,7 +242,9 @@ bool Foam::spheroidState::continues
         << (last.empty() ? word::null : last)
         << (last.empty() ? "" : " s: set startFrom startTime; startTime <that time>;"
             " in system/controlDict, or remove the later time directories.")
-        << nl << "Nothing is written." << exit(FatalError);
+        << nl << "(The marker '" << markerName << "' is written after all of a"
+        << " time's files, fluid and spheroid; a time without it was cut"
+        << " short.)" << nl << "Nothing is written." << exit(FatalError);
     return false;
 }
 

@@ -43,7 +43,15 @@ Description
                                       particle counts, the model units in SI,
                                       the reference outline lengths of the
                                       strain camera
+        complete    | marker        | written last, after the time's fluid
+                                      fields and every spheroid file
     \endtable
+
+    Completeness: the owner writes \c complete (markComplete) once every
+    file of the time is on disk, under a temporary name renamed into place
+    (rename(2) is atomic). A run killed at any moment, SIGKILL included,
+    leaves each time either complete or without the marker; a start from a
+    time without it is refused (continues), naming the last complete time.
 
     Units: positions, velocities and forces are in MODEL units (one model
     unit of each is stated in the file header's note and in \c state as
@@ -116,16 +124,25 @@ public:
         //- Sub-directory of a time directory that holds the state
         static const word dirName;
 
+        //- Name of the marker of a complete write
+        static const word markerName;
+
 
     // Static Member Functions
 
-        //- Is there a state in the time directory timeName?
+        //- Is there a complete state in the time directory timeName?
         static bool found(const Time& runTime, const word& timeName);
+
+        //- Mark the current time of runTime complete on this processor:
+        //  call after the fluid fields and the spheroid's files are written
+        static void markComplete(const Time& runTime);
 
         //- Whether a run continues a spheroid from its start time: true if
         //  that time holds a complete state (positions, velocities, forces,
-        //  state and the owner's extra files) on every processor, false if
-        //  no time of the case holds one (a fresh spheroid). A FatalError
+        //  state, the owner's extra files and the marker) on every
+        //  processor, false if no other time of the case holds spheroid
+        //  files (a fresh spheroid; a first write cut short at the start
+        //  time is replaced). A FatalError
         //  if the start time lacks it, or part of it, while the case has a
         //  spheroid's history (a write cut short, a file deleted): it names
         //  what is missing and the last complete time, and nothing is
