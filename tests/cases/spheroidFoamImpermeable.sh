@@ -39,15 +39,15 @@ columnOf() {
 }
 
 # leak <case>: throughFlux / (U pi a^2) and the volume change of the last
-# third of the run, U the fluid's mean velocity from the momentum line
+# third of the run, U the fluid's mean velocity from balance.dat
 leak() {
     local dat=$1/postProcessing/spheroid/0/spheroid.dat
     local cf cv cx
     cf=$(columnOf "$dat" throughFlux); cv=$(columnOf "$dat" volume)
     [ -n "$cf" ] && [ -n "$cv" ] || fail "no throughFlux or volume column in $dat"
     local U
-    U=$(grep '^Spheroid: momentum' "$1/log.spheroidFoam" | tail -1 | tr -d '()' \
-        | awk '{ print $4/(1000*1.728e-12) }')
+    U=$(grep -v '^#' "$1/postProcessing/spheroid/0/balance.dat" | tail -1 \
+        | awk '{ print $2/(1000*1.728e-12) }')
     grep -v '^#' "$dat" | awk -v cf="$cf" -v cv="$cv" -v U="$U" '
         { t[NR] = $1; q[NR] = $cf; v[NR] = $cv }
         END {

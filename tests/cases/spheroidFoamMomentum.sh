@@ -2,7 +2,8 @@
 # spheroidFoam: momentum of fluid + particles is conserved by the coupling.
 # A 40 um capsule (162 vertices, a core of ~130 DPD particles) launched at
 # 1 mm/s in a periodic 120 um box of fluid at rest, for the frictional,
-# the ibm and the noSlip coupling. The log's "Spheroid: momentum" line gives, every step,
+# the ibm and the noSlip coupling. postProcessing/spheroid/0/balance.dat
+# gives, every step,
 # the fluid's rho sum U V and the particles' m sum v (ibm: the core only,
 # its shell vertices are massless markers); their sum must stay at its
 # initial value to the solvers' tolerance (1e-12 on p, 1e-14 on U: we ask
@@ -27,9 +28,9 @@ check() {  # check <coupling> <min fraction transferred>
     spheroidFoam > log.spheroidFoam 2>&1 || { tail -20 log.spheroidFoam; fail "$1: spheroidFoam failed"; }
 
     # columns: fluid x y z, particles x y z, total x y z
-    grep '^Spheroid: momentum' log.spheroidFoam | tr -d '()' \
-        | awk '{ print $4, $5, $6, $8, $9, $10, $12, $13, $14 }' > momentum.dat
-    [ -s momentum.dat ] || fail "$1: no momentum lines in the log"
+    grep -v '^#' postProcessing/spheroid/0/balance.dat \
+        | awk '{ print $2, $3, $4, $5, $6, $7, $8, $9, $10 }' > momentum.dat
+    [ -s momentum.dat ] || fail "$1: no rows in postProcessing/spheroid/0/balance.dat"
 
     # P0: the launch momentum = total of the first step (fluid at rest
     # before); each component of the total against its first value

@@ -36,8 +36,8 @@ check() {
     [ -n "$c" ] || fail "$1${2:-}: no velocityX column in $dat"
     vs=$(grep -v '^#' $dat | tail -1 | awk -v c="$c" '{ print $c }')
     # fluid mean velocity: momentum / (rho V), V = (120 um)^3, rho = 1000
-    uf=$(grep '^Spheroid: momentum' log.spheroidFoam | tail -1 | tr -d '()' \
-        | awk '{ print $4/(1000*1.728e-12) }')
+    uf=$(grep -v '^#' postProcessing/spheroid/0/balance.dat | tail -1 \
+        | awk '{ print $2/(1000*1.728e-12) }')
     local e1 e2
     e1=$(awk -v a="$vs" -v b="$uf" 'BEGIN { d = (a - b)/b; print (d < 0 ? -d : d) }')
     e2=$(awk -v b="$uf" 'BEGIN { d = (b - 1e-3)/1e-3; print (d < 0 ? -d : d) }')

@@ -29,7 +29,7 @@ setUp() {  # setUp <case> <wall dict or none> [velocity]
 w=$(copyTutorial spheroidBox spheroidFoamWall.contact)
 (setUp "$w" "{ range 3e-6; strength 1e-9; }" && spheroidFoam > log.spheroidFoam 2>&1) \
     || fail "with wall contact the run failed (see $w)"
-grep '^Spheroid: nearest wall distance' "$w/log.spheroidFoam" | awk '{ print $5, $7 }' > "$w/wall.dat"
+grep -v '^#' "$w/postProcessing/spheroid/0/wall.dat" | awk '{ print $2, $3 }' > "$w/wall.dat"
 [ "$(wc -l < "$w/wall.dat")" -ge 30 ] || fail "fewer than 30 steps with wall distances"
 dmin=$(awk 'NR == 1 || $1 < m { m = $1 } END { print m }' "$w/wall.dat")
 nmax=$(awk '$2 > m { m = $2 } END { print m + 0 }' "$w/wall.dat")
@@ -63,9 +63,8 @@ echo "$setup"
 echo "$setup" | awk '{ ok = ($8 == 0.001 && $12 == 3e-07 && ($17 - 3e-6)^2 < 1e-20 && ($19 - 3e-6)^2 < 1e-20)
     exit !ok }' || fail "film ($on, $part): not mu = 0.001 Pa s, minGap 3e-07 m, d_P 3e-06 m throughout"
 pass "film ($on, $part): mu = rho nu, minGap = range/10, d_P = h/2 on every wall face"
-# "Spheroid: wall film force (Fx Fy Fz) N on n vertices"
-sed -n 's/^Spheroid: wall film force (\([^ ]*\) [^)]*) N on \([0-9]*\) vertices/\1 \2/p' \
-    "$l/log.spheroidFoam" > "$l/film.dat"
+# wall.dat: time distance inRange filmForceX Y Z filmVertices
+grep -v '^#' "$l/postProcessing/spheroid/0/wall.dat" | awk '{ print $4, $7 }' > "$l/film.dat"
 nFilm=$(awk '$2 > m { m = $2 } END { print m + 0 }' "$l/film.dat")
 worst=$(awk '$2 > 0 && (w == "" || $1 > w) { w = $1 } END { print (w == "" ? 1 : w) }' "$l/film.dat")
 assertLess 0 "$nFilm" "film ($on, $part): shell vertices came into the film (up to $nFilm)"

@@ -201,6 +201,23 @@ void Foam::immersedSpheroid::createModel()
             << "# P counts the shell only where it carries momentum (not with"
             << " ibm's massless markers)" << nl
             << "# time Px Py Pz JfluidX JfluidY JfluidZ JextX JextY JextZ" << nl;
+
+        balanceDat_.reset
+        (
+            new OFstream
+            (
+                runTime_.globalPath()/"postProcessing"/"spheroid"
+               /runTime_.timeName()/"balance.dat"
+            )
+        );
+        balanceDat_->precision(17);
+        *balanceDat_
+            << "# balance.dat: after each fluid step, SI: the momentum of the"
+            << " fluid (rho sum U V) and of the particles [kg m/s], and the"
+            << " coupling's force on the fluid [N]" << nl
+            << "# time fluidPx fluidPy fluidPz particlesPx particlesPy"
+            << " particlesPz totalPx totalPy totalPz forceX forceY forceZ"
+            << nl;
     }
 
     if (!restart)
@@ -352,6 +369,26 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
             )
         );
         wall_->check(X);
+
+        if (Pstream::master())
+        {
+            wallDat_.reset
+            (
+                new OFstream
+                (
+                    runTime_.globalPath()/"postProcessing"/"spheroid"
+                   /runTime_.timeName()/"wall.dat"
+                )
+            );
+            wallDat_->precision(17);
+            *wallDat_
+                << "# wall.dat: after each fluid step, SI: the shell's"
+                << " nearest vertex-wall distance [m], the vertices in the"
+                << " contact range, the wall film's force on the fluid [N]"
+                << " and the vertices it acts under (0 without a film)" << nl
+                << "# time distance inRange filmForceX filmForceY filmForceZ"
+                << " filmVertices" << nl;
+        }
     }
 
     stencil_.reset(new immersedBoundaryStencil(mesh_, dict));

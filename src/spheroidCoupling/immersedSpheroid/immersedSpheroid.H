@@ -189,6 +189,10 @@ class immersedSpheroid
         std::unique_ptr<spheroidDataWriter> data_;
         std::unique_ptr<OFstream> momentumDat_;
 
+        //- Per fluid step (report): the momentum of fluid and particles;
+        //  with walls, the nearest wall distance and the film's force
+        std::unique_ptr<OFstream> balanceDat_, wallDat_;
+
         //- Per shell vertex (model units): fluid velocity, coupling force
         //  of the last evaluation, impulse from the fluid over the step
         dpd::Points u_, Fc_, J_;

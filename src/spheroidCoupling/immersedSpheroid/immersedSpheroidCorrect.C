@@ -274,9 +274,20 @@ void Foam::immersedSpheroid::report(const volVectorField& U) const
 {
     const vector Pf = rho_*gSum(U.primitiveField()*mesh_.V().field());
     const vector Pp = momentum();
+    const vector Ff = sum(FfluidSI_);
     Info<< "Spheroid: momentum fluid " << Pf << " particles " << Pp
         << " total " << Pf + Pp << " [kg m/s]; force on the fluid "
-        << sum(FfluidSI_) << " N" << endl;
+        << Ff << " N" << endl;
+    if (balanceDat_)
+    {
+        const vector P = Pf + Pp;
+        *balanceDat_
+            << runTime_.value()
+            << ' ' << Pf.x() << ' ' << Pf.y() << ' ' << Pf.z()
+            << ' ' << Pp.x() << ' ' << Pp.y() << ' ' << Pp.z()
+            << ' ' << P.x() << ' ' << P.y() << ' ' << P.z()
+            << ' ' << Ff.x() << ' ' << Ff.y() << ' ' << Ff.z() << endl;
+    }
 
     if (wall_.valid())
     {
@@ -292,10 +303,11 @@ void Foam::immersedSpheroid::report(const volVectorField& U) const
         }
         Info<< "Spheroid: nearest wall distance " << dMin << " m, "
             << n << " vertices in the contact range" << endl;
+        vector F = Zero;
+        label nFilm = 0;
         if (wall_->lubricated())
         {
-            label nFilm = 0;
-            const vector F =
+            F =
                 wall_->filmForce
                 (
                     model_->positions(), model_->velocities(),
@@ -303,6 +315,13 @@ void Foam::immersedSpheroid::report(const volVectorField& U) const
                 );
             Info<< "Spheroid: wall film force " << F << " N on " << nFilm
                 << " vertices" << endl;
+        }
+        if (wallDat_)
+        {
+            *wallDat_
+                << runTime_.value() << ' ' << dMin << ' ' << n
+                << ' ' << F.x() << ' ' << F.y() << ' ' << F.z()
+                << ' ' << nFilm << endl;
         }
     }
 }
