@@ -45,6 +45,7 @@
 #include "spheroidDat.h"
 #include "synthetic.h"
 #include "workflow.h"
+#include "shellHooks.h"
 #include "plausibility.h"
 
 using namespace modelGap;
@@ -242,6 +243,7 @@ int main(int argc, char** argv) {
     }
     CompressionSetup model = smallShellSetup(std::stoi(o["modelVertices"]), 1);
     WorkflowOptions wo;
+    useShellHooks(wo);   // gnuplot for the report
     wo.calibration = {makeCalibration("shearModulus")};
     wo.catalogue = defaultCatalogue();
     wo.threads = std::stoi(o["threads"]);

@@ -65,7 +65,6 @@ void writeReport(const std::string& dir, const Observations& obs, const Workflow
        << " at the model as given) and ends with " << opt.fineEvaluations << " runs of the "
        << opt.modelErrorVertices << "-vertex shell itself; every chi2, gap and plot below is the "
           "fine shell's (src/modelGap/workflow.h).\n";
-  bool gnuplot = std::system("command -v gnuplot > /dev/null 2>&1") == 0;
   for (size_t k = 0; k < r.rounds.size(); ++k) {
     const RoundResult& rr = r.rounds[k];
     const std::string tag = "round" + std::to_string(k + 1);
@@ -140,10 +139,8 @@ void writeReport(const std::string& dir, const Observations& obs, const Workflow
     }
     gp << "unset multiplot\n";
     gp.close();
-    if (gnuplot) {
-      const std::string cmd = "cd '" + dir + "' && gnuplot " + tag + ".gp > /dev/null 2>&1";
-      if (std::system(cmd.c_str()) == 0) md << "\n![data, model as given and new model](" << tag << ".png)\n";
-    }
+    if (opt.plot && opt.plot(dir, tag + ".gp"))
+      md << "\n![data, model as given and new model](" << tag << ".png)\n";
   }
   md << "\nNamed effects: ";
   if (r.named.empty()) md << "none";

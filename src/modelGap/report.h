@@ -11,8 +11,8 @@
 #include "workflow.h"
 
 namespace modelGap {
-// Writes <dir>/report.md, <dir>/*.dat, <dir>/*.gp and, if gnuplot is on the
-// PATH, <dir>/*.png. Creates dir.
+// Writes <dir>/report.md, <dir>/*.dat, <dir>/*.gp and, with opt.plot,
+// <dir>/*.png. Creates dir.
 void writeReport(const std::string& dir, const Observations& obs, const WorkflowResult& r,
                  const WorkflowOptions& opt);
 }

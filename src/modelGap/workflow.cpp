@@ -167,7 +167,8 @@ CandidateResult runCandidate(const Observations& obs, const Shells& shells,
                              const ModelVariant& base, const std::vector<FreeParameter>& cal,
                              const std::vector<double>& calValues, const Effect& e,
                              const FitResult& calibrated, const FitOptions& fo,
-                             const Series& calibratedCorrection, int fineEvaluations) {
+                             const Series& calibratedCorrection, int fineEvaluations,
+                             const WorkflowOptions& opt) {
   const CompressionSetup& setup = shells.coarse;
   CandidateResult c;
   c.effect = e;
@@ -182,9 +183,8 @@ CandidateResult runCandidate(const Observations& obs, const Shells& shells,
       return c;
     }
     const std::string dat = e.caseDir + "/postProcessing/spheroid/0/spheroid.dat";
-    if (!e.command.empty()) {
-      const std::string cmd = "cd '" + e.caseDir + "' && " + e.command + " > log.modelGap 2>&1";
-      if (std::system(cmd.c_str()) != 0) {
+    if (!e.command.empty() && opt.runFlowCase) {
+      if (!opt.runFlowCase(e.caseDir, e.command)) {
         c.status = "failed";
         c.message = "the flow case failed: '" + e.command + "' in " + e.caseDir +
                     " (see its log.modelGap)";
@@ -352,7 +352,7 @@ WorkflowResult runWorkflow(const Observations& obsIn, const CompressionSetup& se
         FitOptions fo = opt.fit;
         fo.uncertainties = false;  // for the leaders only, below
         rr.ranking[j] = runCandidate(obs, shells, base, cal, rr.calibrated.values, catalogue[j],
-                                     rr.calibrated, fo, corrCalibrated, opt.fineEvaluations);
+                                     rr.calibrated, fo, corrCalibrated, opt.fineEvaluations, opt);
         const CandidateResult& c = rr.ranking[j];
         if (opt.verbose) {
           std::lock_guard<std::mutex> lock(io);

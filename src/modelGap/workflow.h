@@ -87,6 +87,9 @@
 #include <vector>
 
 #include "compressionModel.h"
+#include <functional>
+#include <string>
+
 #include "effects.h"
 #include "fit.h"
 #include "gapAnalysis.h"
@@ -104,6 +107,12 @@ struct WorkflowOptions {
   int fineEvaluations = 12;                 // runs of the fine shell per fit (with a correction)
   std::vector<Phase> phases;                // empty: from the load schedule
   bool verbose = true;
+  // The program's hooks (shellHooks.h): run a fluidForces effect's command
+  // in its flow case, true on success (unset: such a candidate reads the
+  // case's results as they are); draw a gnuplot script in a directory,
+  // true if drawn (unset: the report has no pictures)
+  std::function<bool(const std::string& caseDir, const std::string& command)> runFlowCase;
+  std::function<bool(const std::string& dir, const std::string& script)> plot;
 };
 
 struct CandidateResult {

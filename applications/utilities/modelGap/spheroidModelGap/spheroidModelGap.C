@@ -103,6 +103,7 @@ Usage
 #include "dataTable.h"
 #include "report.h"
 #include "workflow.h"
+#include "shellHooks.h"
 #include "plausibility.h"
 
 #include <filesystem>
@@ -203,6 +204,7 @@ int main(int argc, char *argv[])
     setup.sampleInterval = gapDict.getOrDefault<scalar>("sampleInterval", 0.002);
 
     modelGap::WorkflowOptions opt;
+    modelGap::useShellHooks(opt);   // the flow case's command, gnuplot
     for (const word& w : gapDict.getOrDefault<wordList>("calibrate", wordList({"shearModulus"})))
     {
         try
