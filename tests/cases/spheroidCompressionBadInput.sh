@@ -81,7 +81,7 @@ expectFailure "prestress too large" $props "s/$seedLine/&\nprestress 5;/" \
 expectFailure "prestress not a number" $props "s/$seedLine/&\nprestress abc;/" \
     "spheroidProperties.prestress" "expected scalar" "word 'abc'"
 expectFailure "unknown shape type" $props 's/type            sphere;/type            cube;/' \
-    "unknown shape type" "spheroidProperties.shape" "file" "sphere"
+    "Unknown shape type cube" "spheroidProperties.shape" "2(file sphere)"
 expectFailure "too few vertices" constant/spheroidProperties.test 's/numVertices 162/numVertices 5/' \
     "Entry 'numVertices' = 5" "spheroidProperties.shape"
 expectFailure "a 13-vertex shell with a core" constant/spheroidProperties.test 's/numVertices 162/numVertices 13/' \

@@ -42,7 +42,7 @@ expectFail membraneLaw "foamDictionary -entry membraneLaw -set hooke $sp >/dev/n
 expectFail prestress "foamDictionary -entry prestress -add 5 $sp >/dev/null" \
     "Entry 'prestress' = 5 \[-\]" "constant/spheroidProperties" "expected a value in \[0, 1)"
 expectFail bodyForceForm "foamDictionary -entry PIMPLE/bodyForce -set faceFlx system/fvSolution >/dev/null" \
-    "bodyForce faceFlx" "cellSource" "faceFlux"
+    "Unknown bodyForce type faceFlx" "2(cellSource faceFlux)" "fvSolution"
 expectFail misspelt "foamDictionary -entry coupling/relaxationTme -set 1e-3 $sp >/dev/null" \
     "relaxationTme"
 expectFail noRho "foamDictionary -entry rho -remove constant/transportProperties >/dev/null" \
@@ -66,10 +66,10 @@ expectFail lubricationTooStiff "$walled;
     "Entry 'minGap' 1e-12 m" "below 2 x the DPD time step" "Raise minGap"
 expectFail lubricationActsOn "$walled;
     foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { actsOn wall; } }' $sp >/dev/null" \
-    "Entry 'actsOn' wall" "expected fluid" "or membrane"
+    "Unknown actsOn type wall" "2(fluid membrane)" "spheroidProperties"
 expectFail lubricationResolvedPart "$walled;
     foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { resolvedPart guessed; } }' $sp >/dev/null" \
-    "Entry 'resolvedPart' guessed" "expected assumed" "or measured"
+    "Unknown resolvedPart type guessed" "2(assumed measured)" "spheroidProperties"
 expectFail lubricationMeasuredOnMembrane "$walled;
     foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { actsOn membrane; resolvedPart measured; } }' $sp >/dev/null" \
     "resolvedPart' measured" "needs actsOn fluid"

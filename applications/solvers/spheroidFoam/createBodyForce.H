@@ -77,15 +77,22 @@ volVectorField fB
 //               velocity through the membrane. tutorials/capsuleShear: D12
 //               7 % above R&P at Ca 0.05 instead of 13 %. The cell values
 //               come from reconstructFaceFlux.H (not fvc::reconstruct).
-const word bodyForceForm
+enum class bodyForceForm { cellSource, faceFlux };
+const Enum<bodyForceForm> bodyForceFormNames
+({
+    {bodyForceForm::cellSource, "cellSource"},
+    {bodyForceForm::faceFlux, "faceFlux"}
+});
+const bodyForceForm bodyForceMode
 (
-    pimple.dict().lookupOrDefault<word>("bodyForce", "cellSource")
+    Foam::spheroidFoam::getEnum
+    (
+        pimple.dict(), "bodyForce", bodyForceFormNames,
+        bodyForceForm::cellSource,
+        "cellSource: a source of UEqn (default), faceFlux: a face flux"
+        " beside the pressure's"
+    )
 );
-if (bodyForceForm != "cellSource" && bodyForceForm != "faceFlux")
-{
-    FatalIOErrorInFunction(pimple.dict())
-        << "PIMPLE entry 'bodyForce " << bodyForceForm << "': expected"
-        << " cellSource (default) or faceFlux" << exit(FatalIOError);
-}
-const bool bodyForceFaceFlux(bodyForceForm == "faceFlux");
-Info<< "Body force fB as a " << bodyForceForm << nl << endl;
+const bool bodyForceFaceFlux(bodyForceMode == bodyForceForm::faceFlux);
+Info<< "Body force fB as a " << bodyForceFormNames[bodyForceMode] << nl
+    << endl;

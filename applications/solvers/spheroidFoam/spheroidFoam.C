@@ -72,6 +72,7 @@ Description
 #include "pimpleControl.H"
 #include "fvOptions.H"
 #include "checkEntries.H"
+#include "getEnum.H"
 #include "checkControlDict.H"
 #include "checkParallelLaunch.H"
 #include "stopSignal.H"

@@ -28,10 +28,35 @@ License
 #include "spheroidWallContact.H"
 #include "spheroidEntryChecks.H"
 #include "checkEntries.H"
+#include "getEnum.H"
 #include "volFields.H"
 
 // The sub-grid wall film (lubrication sub-dictionary): its set-up and the
 // friction per vertex
+
+// * * * * * * * * * * * * * * * Local Data  * * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// lubrication { actsOn }: where the film's friction goes
+enum class filmSide { fluid, membrane };
+const Foam::Enum<filmSide> filmSideNames
+({
+    {filmSide::fluid, "fluid"},
+    {filmSide::membrane, "membrane"}
+});
+
+// lubrication { resolvedPart }: the wall shear the mesh already has
+enum class resolvedShear { assumed, measured };
+const Foam::Enum<resolvedShear> resolvedShearNames
+({
+    {resolvedShear::assumed, "assumed"},
+    {resolvedShear::measured, "measured"}
+});
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
@@ -55,28 +80,19 @@ void Foam::spheroidWallContact::readLubrication
     (
         dict, {"actsOn", "minGap", "maxGap", "thermalNoise", "resolvedPart"}
     );
-    const word resolved
-    (
-        dict.getOrDefault<word>("resolvedPart", "assumed", keyType::LITERAL)
-    );
-    if (resolved != "assumed" && resolved != "measured")
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'resolvedPart' " << resolved << " in " << dict.name()
-            << ": expected assumed (mu v/d_P) or measured (mu u_P/d_P)"
-            << exit(FatalIOError);
-    }
-    measuredResolved_ = (resolved == "measured");
-    const word actsOn(dict.getOrDefault<word>("actsOn", "fluid", keyType::LITERAL));
-    if (actsOn != "fluid" && actsOn != "membrane")
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'actsOn' " << actsOn << " in " << dict.name()
-            << ": expected fluid (the film's friction as a momentum sink of"
-            << " the fluid at the vertices) or membrane (a force on the"
-            << " shell vertices)" << exit(FatalIOError);
-    }
-    filmOnFluid_ = (actsOn == "fluid");
+    measuredResolved_ =
+        getEnum
+        (
+            dict, "resolvedPart", resolvedShearNames, resolvedShear::assumed,
+            "assumed: mu v/d_P, measured: mu u_P/d_P"
+        ) == resolvedShear::measured;
+    filmOnFluid_ =
+        getEnum
+        (
+            dict, "actsOn", filmSideNames, filmSide::fluid,
+            "fluid: the film's friction as a momentum sink of the fluid at"
+            " the vertices, membrane: a force on the shell vertices"
+        ) == filmSide::fluid;
     if (measuredResolved_ && !filmOnFluid_)
     {
         FatalIOErrorInFunction(dict)
@@ -144,10 +160,16 @@ void Foam::spheroidWallContact::readLubrication
             << units_.timeToSI(params.timeStep) << " s: the explicit"
             << " friction is unstable. Raise minGap" << exit(FatalIOError);
     }
-    Info<< "Wall lubrication: on the " << actsOn << ", mu = " << mu
+    Info<< "Wall lubrication: on the "
+        << filmSideNames[filmOnFluid_ ? filmSide::fluid : filmSide::membrane]
+        << ", mu = " << mu
         << " Pa s, minGap " << minGap
         << " m, wall cell distances " << min(cellDistance_) << " to "
-        << max(cellDistance_) << " m, resolved part " << resolved
+        << max(cellDistance_) << " m, resolved part "
+        << resolvedShearNames
+           [
+               measuredResolved_ ? resolvedShear::measured : resolvedShear::assumed
+           ]
         << ", the film where d < ";
     if (maxGap_ > 0)
     {

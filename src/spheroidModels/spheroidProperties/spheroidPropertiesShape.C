@@ -28,11 +28,28 @@ License
 #include "spheroidProperties.H"
 #include "spheroidEntryChecks.H"
 #include "checkEntries.H"
+#include "getEnum.H"
 #include "mathematicalConstants.H"
 
 #include "meshCheck.h"
 #include "meshIO.h"
 #include "sphereMesh.h"
+
+// * * * * * * * * * * * * * * * Local Data  * * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// shape { type }
+enum class shapeType { sphere, file };
+const Foam::Enum<shapeType> shapeTypeNames
+({
+    {shapeType::sphere, "sphere"},
+    {shapeType::file, "file"}
+});
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -41,12 +58,18 @@ void Foam::spheroidProperties::readShape()
     using namespace spheroidFoam;
 
     const dictionary& d = dict_.subDict("shape");
-    const word type = d.get<word>("type", keyType::LITERAL);
+    const shapeType type =
+        getEnum
+        (
+            d, "type", shapeTypeNames,
+            "sphere: a triangulated sphere of numVertices, file: a closed"
+            " surface (OFF or STL)"
+        );
 
     // Model length unit, eq. 15 (as dpd::UnitScaling::fromMembrane)
     const scalar lengthUnit = params_.diameter/params_.d0Model;
 
-    if (type == "sphere")
+    if (type == shapeType::sphere)
     {
         checkEntries(d, {"type", "numVertices"});
         params_.numVertices = d.get<label>("numVertices", keyType::LITERAL);
@@ -72,7 +95,7 @@ void Foam::spheroidProperties::readShape()
             coreInputError(d, err, "Cannot build the sphere mesh");
         }
     }
-    else if (type == "file")
+    else
     {
         checkEntries(d, {"type", "file", "scale"});
         fileName file = d.get<fileName>("file", keyType::LITERAL);
@@ -111,14 +134,6 @@ void Foam::spheroidProperties::readShape()
                 << exit(FatalIOError);
         }
         params_.numVertices = shell_.numVertices();
-    }
-    else
-    {
-        FatalIOErrorInFunction(d)
-            << "Entry 'type' = " << type << " in dictionary " << d.name()
-            << ": unknown shape type" << nl << nl
-            << "Valid shape types :" << nl << wordList({"file", "sphere"})
-            << exit(FatalIOError);
     }
 }
 
