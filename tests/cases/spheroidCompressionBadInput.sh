@@ -61,8 +61,14 @@ expectFailure "diameter out of range" constant/spheroidProperties.test 's/diamet
     "Entry 'diameter' = 1e+20 \[m\]" "expected a value in \[1e-07, 0.01\]"
 expectFailure "temperature out of range" $props 's/^temperature .*/temperature 1e5;/' \
     "Entry 'temperature' = 100000 \[K\]" "expected a value in (0, 10000\]"
-expectFailure "overflowing bending rigidity" $props 's/^bendingRigidity .*/bendingRigidity 1e300;/' \
-    "derived model parameter kc" "is not finite" "bendingRigidity"
+expectFailure "bending rigidity out of range" $props 's/^bendingRigidity .*/bendingRigidity 1e300;/' \
+    "Entry 'bendingRigidity' = 1e+300 \[J\]" "expected a value in \[0, 1e-09\]"
+expectFailure "shear modulus in another unit" $props 's/^shearModulus .*/shearModulus 6300;/' \
+    "Entry 'shearModulus' = 6300 \[N/m\]" "expected a value in \[1e-12, 10\]"
+expectFailure "membrane viscosity out of range" $props 's/^membraneViscosity .*/membraneViscosity 5.1e4;/' \
+    "Entry 'membraneViscosity' = 51000 \[Pa s\]" "expected a value in (0, 1000\]"
+expectFailure "volume modulus out of range" $props 's/^kv .*/kv 1e15;/' \
+    "Entry 'kv' = 1e+15 \[Pa\]" "expected a value in \[0, 1e+12\]"
 expectFailure "core cut-off of 1 nm" $props 's/^    cutoff .*/    cutoff 1e-9;/' \
     "n rc^3" "coreCutoff" "expected >= 0.125"
 expectFailure "misspelt sub-dictionary entry" $props 's/contactFraction 0.05;/contactFraktion 0.05;/' \
@@ -70,7 +76,7 @@ expectFailure "misspelt sub-dictionary entry" $props 's/contactFraction 0.05;/co
 expectFailure "unknown controlDict entry" system/controlDict 's/^writePrecision /writePrecission /' \
     "Unknown entry 'writePrecission'" "system/controlDict"
 expectFailure "negative volume modulus" $props 's/^kv                  836.18;/kv -1;/' \
-    "Entry 'kv' = -1 \[Pa\]" "$props" "expected a finite value >= 0"
+    "Entry 'kv' = -1 \[Pa\]" "$props" "expected a value in \[0, 1e+12\]"
 expectFailure "x0 out of range" $props 's/^x0  .*/x0 1.5;/' \
     "Entry 'x0' = 1.5" "expected a value in (0, 1)"
 seedLine='^seed                1;'

@@ -95,38 +95,43 @@ void Foam::spheroidProperties::readPhysical()
             << d.name() << ": give exactly one of them"
             << exit(FatalIOError);
     }
+    // Plausible ranges: wide around cells and capsules (a red cell's shear
+    // modulus is of order 1e-5 N/m and its bending rigidity 1e-19 J,
+    // elastic capsules reach 0.1 N/m), narrow enough to catch a value in
+    // another unit or with a slipped exponent
     p.shearModulus.reset();
     p.youngModulus.reset();
     if (hasMu)
     {
-        p.shearModulus = getPositive(d, "shearModulus", "N/m");
+        p.shearModulus = getInRange(d, "shearModulus", 1e-12, 10, false, false, "N/m");
     }
     else
     {
-        p.youngModulus = getPositive(d, "youngModulus", "N/m");
+        p.youngModulus = getInRange(d, "youngModulus", 1e-12, 10, false, false, "N/m");
     }
 
-    p.bendingRigidity = getNonNegative(d, "bendingRigidity", "J");
-    p.ka = getPositive(d, "ka", "N/m");
-    p.kd = getPositive(d, "kd", "N/m");
-    p.kv = getNonNegative(d, "kv", "Pa");
+    p.bendingRigidity = getInRange(d, "bendingRigidity", 0, 1e-9, false, false, "J");
+    p.ka = getInRange(d, "ka", 0, 1e3, true, false, "N/m");
+    p.kd = getInRange(d, "kd", 0, 1e3, true, false, "N/m");
+    p.kv = getInRange(d, "kv", 0, 1e12, false, false, "Pa");
     volumeConstraintOff_ = (p.kv == 0);
-    p.membraneViscosity = getPositive(d, "membraneViscosity", "Pa s");
+    p.membraneViscosity =
+        getInRange(d, "membraneViscosity", 0, 1e3, true, false, "Pa s");
     p.prestress = getInRangeOrDefault
     (
         d, "prestress", 0, 0, dpd::kMaxPrestress, false, true, ""
     );
 
     p.x0 = getInRangeOrDefault(d, "x0", 1.0/2.2, 0, 1, true, true, "");
-    p.m = getPositiveOrDefault(d, "m", 2.0, "");
+    p.m = getInRangeOrDefault(d, "m", 2.0, 0, 10, true, false, "");
     p.gammaCOverGammaT = getInRangeOrDefault
     (
         d, "gammaCOverGammaT", 1.0/3.0, 1.0/3.0, GREAT, false, false, ""
     );
     p.outerViscosity =
-        getInRangeOrDefault(d, "outerViscosity", 1.2e-3, 0, GREAT, false, false, "Pa s");
+        getInRangeOrDefault(d, "outerViscosity", 1.2e-3, 0, 1e3, false, false, "Pa s");
     p.innerViscosity =
-        getInRangeOrDefault(d, "innerViscosity", 6e-3, 0, GREAT, false, false, "Pa s");
+        getInRangeOrDefault(d, "innerViscosity", 6e-3, 0, 1e3, false, false, "Pa s");
 
     p.d0Model = getPositiveOrDefault(d, "d0Model", 286.07, "model");
     p.youngModel = getPositiveOrDefault(d, "youngModel", 400.0, "model");

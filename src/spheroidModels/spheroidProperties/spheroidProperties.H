@@ -74,18 +74,18 @@ Usage
         Property          | Description                     | Required | Default
         diameter          | D0 [m], 1e-7 to 1e-2; L = D0/d0Model | yes |
         temperature       | T [K], > 0 and <= 1e4            | yes |
-        shearModulus      | linear shear modulus mu0 [N/m]   | one of |
-        youngModulus      | 2-D Young modulus Y [N/m]        | one of |
-        bendingRigidity   | kc [J] (>= 0); kb = 2 kc/sqrt3, whose lattice rigidity sqrt3 kb/2 is kc | yes |
-        ka                | global area modulus [N/m] (eq. 13) | yes |
-        kd                | local area modulus [N/m] (eq. 13)  | yes |
-        kv                | volume modulus [Pa] (eq. 14; 0 = off) | yes |
-        membraneViscosity | eta_m [Pa s] (eqs. 3-4)          | yes |
+        shearModulus      | linear shear modulus mu0 [N/m], 1e-12 to 10 | one of |
+        youngModulus      | 2-D Young modulus Y [N/m], 1e-12 to 10 | one of |
+        bendingRigidity   | kc [J], 0 to 1e-9; kb = 2 kc/sqrt3, whose lattice rigidity sqrt3 kb/2 is kc | yes |
+        ka                | global area modulus [N/m] (eq. 13), (0, 1e3] | yes |
+        kd                | local area modulus [N/m] (eq. 13), (0, 1e3]  | yes |
+        kv                | volume modulus [Pa] (eq. 14; 0 = off), 0 to 1e12 | yes |
+        membraneViscosity | eta_m [Pa s] (eqs. 3-4), (0, 1e3] | yes |
         x0                | l0/lmax of the WLC springs, (0,1) | no | 1/2.2
-        m                 | POW exponent (> 0)               | no  | 2
+        m                 | POW exponent, (0, 10]            | no  | 2
         gammaCOverGammaT  | gammaC/gammaT (>= 1/3)           | no  | 1/3
-        outerViscosity    | eta_o [Pa s] (for a fluid coupling) | no | 1.2e-3
-        innerViscosity    | eta_i [Pa s] (for a fluid coupling) | no | 6e-3
+        outerViscosity    | eta_o [Pa s] (for a fluid coupling), 0 to 1e3 | no | 1.2e-3
+        innerViscosity    | eta_i [Pa s] (for a fluid coupling), 0 to 1e3 | no | 6e-3
         d0Model           | D0 in model units                | no  | 286.07
         youngModel        | Y in model units                 | no  | 400
         membraneViscosityModel | eta_m in model units        | no  | 20.4
