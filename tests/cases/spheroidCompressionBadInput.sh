@@ -104,7 +104,7 @@ awk 'n == 0 && /^\(/ && prev == "(" { $0 = "(1e300 0 0)"; n = 1 } { prev = $0; p
     "$last/spheroid/positions" > "$dir/positions" && mv "$dir/positions" "$last/spheroid/positions"
 foamDictionary -entry startFrom -set latestTime "$dir/system/controlDict" > /dev/null
 (cd "$dir" && dpdSpheroidFoam > log 2>&1) && fail "a state with a 1e300 coordinate was accepted (see $dir/log)"
-for pattern in "FOAM FATAL" "$(basename "$last")/spheroid/state" "1e+300" "expected a finite value"; do
+for pattern in "FOAM FATAL" "$(basename "$last")/spheroid" "position of particle 0" "1e+300" "expected a finite value"; do
     grep -q -- "$pattern" "$dir/log" || fail "bad state: no '$pattern' in $dir/log"
 done
 pass "a state with a 1e300 coordinate: refused, naming the state file and the value"

@@ -46,7 +46,7 @@ pass "same seed: identical spheroid.dat ($(wc -l < "$a/rows.dat") rows) and fina
     echo "endTime $last; startFrom latestTime;" >> system/controlDict.test
     dpdSpheroidFoam > log.second 2>&1 || exit 1
 ) || fail "stopped/continued run failed (see $c)"
-grep -q "Continuing from the state at t = 0.1 s" "$c/log.second" \
+grep -q "Continuing the spheroid from the state at t = 0.1 s" "$c/log.second" \
     || fail "the second run did not continue from t = 0.1 s (see $c/log.second)"
 
 for f in positions velocities forces; do

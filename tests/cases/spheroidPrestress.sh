@@ -64,7 +64,7 @@ stateRecords "$a/0.004/spheroid/state" 0.05 \
     echo "endTime 0.004; startFrom latestTime;" >> system/controlDict.test
     dpdSpheroidFoam > log.second 2>&1
 ) || fail "stopped/continued run (see $c)"
-grep -q "Continuing from the state at t = 0.002 s" "$c/log.second" \
+grep -q "Continuing the spheroid from the state at t = 0.002 s" "$c/log.second" \
     || fail "the second run did not continue from t = 0.002 s (see $c/log.second)"
 for f in positions velocities forces; do
     cmp -s "$a/0.004/spheroid/$f" "$c/0.004/spheroid/$f" \

@@ -29,6 +29,7 @@ License
 #include "surfaceFields.H"
 #include "spheroidEntryChecks.H"
 #include "checkEntries.H"
+#include "spheroidContinuation.H"
 #include "IOdictionary.H"
 #include "vectorIOField.H"
 
@@ -238,44 +239,11 @@ void Foam::immersedSpheroid::createModel()
         return;
     }
 
-    spheroidState s;
-    s.read(runTime_, startName);
-    const fileName stateDir = runTime_.path()/startName/spheroidState::dirName;
-    if (s.seed != props_.options().seed)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'seed' = " << label(props_.options().seed) << " in "
-            << dict.name() << " differs from the seed " << label(s.seed)
-            << " of the state in " << stateDir << exit(FatalIOError);
-    }
-    s.checkPrestress(dict, params_.prestress, stateDir);
-    if (mag(s.deltaT - deltaT_/nSub_) > 1e-12*s.deltaT)
-    {
-        WarningInFunction
-            << "The DPD step " << deltaT_/nSub_ << " s differs from the "
-            << s.deltaT << " s of the state in " << stateDir << ": the run"
-            << " continues, but not as the uninterrupted run" << nl;
-    }
-    try
-    {
-        model_->setState(s.x, s.v, s.f, s.step);
-    }
-    // An unusable state, or one whose first force evaluation is unstable
-    catch (const std::exception& err)
-    {
-        FatalErrorInFunction
-            << "The state in " << stateDir << " cannot continue the spheroid of "
-            << dict.name() << ": " << err.what() << exit(FatalError);
-    }
-    if (data_)
-    {
-        data_->setReference
-        (
-            s.referenceSegments, s.referenceChords, s.referencePerimeter
-        );
-    }
-    Info<< "Continuing the spheroid from the state at t = " << startName
-        << " s (DPD step " << label(s.step) << ") in " << stateDir << nl;
+    continueFromState
+    (
+        runTime_, dict, props_.options().seed, params_.prestress,
+        deltaT_/nSub_, *model_, data_.get()
+    );
 }
 
 
@@ -295,25 +263,7 @@ Foam::tmp<Foam::pointField> Foam::immersedSpheroid::shellPoints() const
 
 Foam::spheroidState Foam::immersedSpheroid::currentState() const
 {
-    spheroidState s;
-    s.x = model_->positions();
-    s.v = model_->velocities();
-    s.f = model_->forces();
-    s.step = model_->stepCount();
-    s.seed = model_->seed();
-    s.prestress = model_->parameters().prestress;
-    s.time = runTime_.value();
-    s.deltaT = deltaT_/nSub_;
-    s.numShell = model_->numShell();
-    s.numCore = model_->numCore();
-    if (data_)
-    {
-        const dpd::OutlineStrainTracker& t = data_->tracker();
-        s.referenceSegments = scalarList(t.referenceSegmentLengths().begin(), t.referenceSegmentLengths().end());
-        s.referenceChords = scalarList(t.referenceChordLengths().begin(), t.referenceChordLengths().end());
-        s.referencePerimeter = t.referencePerimeter();
-    }
-    return s;
+    return captureState(runTime_, *model_, data_.get(), deltaT_/nSub_);
 }
 
 

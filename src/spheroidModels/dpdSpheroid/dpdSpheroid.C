@@ -28,6 +28,7 @@ License
 #include "dpdSpheroid.H"
 #include "spheroidEntryChecks.H"
 #include "checkEntries.H"
+#include "spheroidContinuation.H"
 
 #include "derivedProperties.h"
 
@@ -142,75 +143,17 @@ void Foam::dpdSpheroid::createModel()
         return;
     }
 
-    spheroidState s;
-    s.read(runTime_, startName);
-    const fileName stateFile = runTime_.path()/startName/spheroidState::dirName/"state";
-
-    if (s.seed != props_.options().seed)
-    {
-        FatalIOErrorInFunction(props_.dict())
-            << "Entry 'seed' = " << label(props_.options().seed)
-            << " in dictionary " << props_.dict().name() << " differs from the"
-            << " seed " << label(s.seed) << " of the state " << stateFile
-            << ": the continued run would not be the one that was started."
-            << " Use seed " << label(s.seed) << ", or start a new run"
-            << exit(FatalIOError);
-    }
-    s.checkPrestress(props_.dict(), params_.prestress, stateFile.path());
-    if (mag(s.deltaT - runTime_.deltaTValue()) > 1e-12*s.deltaT)
-    {
-        WarningInFunction
-            << "deltaT = " << runTime_.deltaTValue() << " s differs from the"
-            << " deltaT = " << s.deltaT << " s of the state " << stateFile
-            << ": the run continues, but not as the uninterrupted run" << nl;
-    }
-    if (mag(s.time - runTime_.value()) > 0.5*runTime_.deltaTValue())
-    {
-        WarningInFunction
-            << "The state " << stateFile << " is for t = " << s.time
-            << " s, not the start time " << runTime_.value() << " s" << nl;
-    }
-
-    try
-    {
-        model_->setState(s.x, s.v, s.f, s.step);
-        data_->setReference
-        (
-            s.referenceSegments, s.referenceChords, s.referencePerimeter
-        );
-    }
-    // An unusable state, or one whose first force evaluation is unstable
-    catch (const std::exception& err)
-    {
-        FatalErrorInFunction
-            << "The state " << stateFile << " cannot continue the spheroid of "
-            << props_.dict().name() << ": " << err.what()
-            << exit(FatalError);
-    }
-    Info<< "Continuing from the state at t = " << startName << " s (step "
-        << label(s.step) << ") in " << stateFile.path() << nl;
+    continueFromState
+    (
+        runTime_, props_.dict(), props_.options().seed, params_.prestress,
+        runTime_.deltaTValue(), *model_, data_.get()
+    );
 }
 
 
 Foam::spheroidState Foam::dpdSpheroid::currentState() const
 {
-    spheroidState s;
-    s.x = model_->positions();
-    s.v = model_->velocities();
-    s.f = model_->forces();
-    s.step = model_->stepCount();
-    s.seed = model_->seed();
-    s.prestress = model_->parameters().prestress;
-    s.time = runTime_.value();
-    s.deltaT = runTime_.deltaTValue();
-    s.numShell = model_->numShell();
-    s.numCore = model_->numCore();
-
-    const dpd::OutlineStrainTracker& t = data_->tracker();
-    s.referenceSegments = scalarList(t.referenceSegmentLengths().begin(), t.referenceSegmentLengths().end());
-    s.referenceChords = scalarList(t.referenceChordLengths().begin(), t.referenceChordLengths().end());
-    s.referencePerimeter = t.referencePerimeter();
-    return s;
+    return captureState(runTime_, *model_, data_.get(), runTime_.deltaTValue());
 }
 
 
