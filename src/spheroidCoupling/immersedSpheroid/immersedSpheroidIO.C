@@ -26,6 +26,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "immersedSpheroid.H"
+#include "spheroidContinuation.H"
 
 #include <cmath>
 #include "IOdictionary.H"
@@ -227,17 +228,7 @@ void Foam::immersedSpheroid::write()
         return;
     }
 
-    const int leaked = model_->countLeakedCore();
-    if (leaked > 0)
-    {
-        FatalErrorInFunction
-            << leaked << " of the " << model_->numCore() << " core particles"
-            << " are outside the shell at t = " << runTime_.timeName()
-            << " s: the core has leaked. The spheroid state is not written;"
-            << " the last written time holds the last good state. Reduce"
-            << " deltaT or the load, or raise the core's penaltyStrength"
-            << exit(FatalError);
-    }
+    checkWritableState(runTime_, *model_);
     writeAll();
 
     // After runTime.write() (the solver's order): the time's last file

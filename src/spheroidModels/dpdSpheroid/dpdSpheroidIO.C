@@ -26,6 +26,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "dpdSpheroid.H"
+#include "spheroidContinuation.H"
 
 #include <cmath>
 
@@ -104,27 +105,7 @@ void Foam::dpdSpheroid::write()
         return;
     }
 
-    const int leaked = model_->countLeakedCore();
-    if (leaked > 0)
-    {
-        FatalErrorInFunction
-            << leaked << " of the " << model_->numCore() << " core particles"
-            << " are outside the shell at t = " << runTime_.timeName()
-            << " s (exact winding-number test): the core has leaked" << nl
-            << "The state at this time is not written; the last written time"
-            << " holds the last good state. Reduce deltaT or the load, or"
-            << " raise the core's penaltyStrength"
-            << exit(FatalError);
-    }
-    if (!model_->positions().allFinite() || !model_->forces().allFinite())
-    {
-        FatalErrorInFunction
-            << "A position or force of the DPD spheroid is not finite at t = "
-            << runTime_.timeName() << " s; the last written time holds the"
-            << " last good state"
-            << exit(FatalError);
-    }
-
+    checkWritableState(runTime_, *model_);
     writeAll();
 
     // After runTime.write() (the solver's order): the time's last file

@@ -125,4 +125,33 @@ Foam::spheroidState Foam::continueFromState
 }
 
 
+void Foam::checkWritableState
+(
+    const Time& runTime,
+    const dpd::SpheroidModel& model
+)
+{
+    const int leaked = model.countLeakedCore();
+    if (leaked > 0)
+    {
+        FatalErrorInFunction
+            << leaked << " of the " << model.numCore() << " core particles"
+            << " are outside the shell at t = " << runTime.timeName()
+            << " s (exact winding-number test): the core has leaked" << nl
+            << "The state at this time is not written; the last written time"
+            << " holds the last good state. Reduce deltaT or the load, or"
+            << " raise the core's penaltyStrength"
+            << exit(FatalError);
+    }
+    if (!model.positions().allFinite() || !model.forces().allFinite())
+    {
+        FatalErrorInFunction
+            << "A position or force of the DPD spheroid is not finite at t = "
+            << runTime.timeName() << " s; the last written time holds the"
+            << " last good state"
+            << exit(FatalError);
+    }
+}
+
+
 // ************************************************************************* //

@@ -25,7 +25,7 @@ License
     <http://www.gnu.org/licenses/>.
 
 Function
-    Foam::captureState, Foam::continueFromState
+    Foam::captureState, Foam::continueFromState, Foam::checkWritableState
 
 Description
     The restart of a DPD spheroid, shared by its hosts (dpdSpheroid,
@@ -77,6 +77,11 @@ spheroidState continueFromState
     dpd::SpheroidModel& model,
     spheroidDataWriter* data
 );
+
+//- Before a write: FatalError if the core has leaked out of the shell or a
+//  position or force is not finite (the last written time then holds the
+//  last good state)
+void checkWritableState(const Time& runTime, const dpd::SpheroidModel& model);
 
 } // End namespace Foam
 
