@@ -29,27 +29,21 @@ License
 \*---------------------------------------------------------------------------*/
 
 // Solve the momentum equation, with the immersed body force fB (a cell
-// source, or with bodyForceFaceFlux a face flux: createBodyForce.H); with an
-// interior viscosity the laminar stress of the mixture viscosity nuMix
-// (the form of the laminar Stokes model's divDevReff, nu variable)
+// source, or with bodyForceFaceFlux a face flux: createBodyForce.H) and the
+// spheroid's own terms (spheroidMomentumSource: with an interior viscosity
+// its mixture viscosity's stress)
 
 MRF.correctBoundaryVelocity(U);
-
-tmp<fvVectorMatrix> tDivDevReff
-(
-    nuMix
-  ? (
-        - fvc::div(nuMix()*dev2(T(fvc::grad(U))))
-        - fvm::laplacian(nuMix(), U)
-    )
-  : turbulence->divDevReff(U)
-);
 
 tmp<fvVectorMatrix> tUEqn
 (
     fvm::ddt(U) + fvm::div(phi, U)
   + MRF.DDt(U)
-  + tDivDevReff
+  + (
+        spheroid.mixtureViscosity()
+      ? spheroid.divDevReff(U)
+      : turbulence->divDevReff(U)
+    )
  ==
     fvOptions(U)
 );
@@ -60,21 +54,8 @@ if (!bodyForceFaceFlux)
     UEqn -= fB;     // i.e. UEqn == fB (fvMatrix: source += V fB)
 }
 
-// The implicit part of the drag (frictional implicitFluidDrag): fB holds
-// the drag at u^n, so beta (U^n - U) moves it to u^{n+1}
-if (dragCoeff)
-{
-    UEqn += fvm::Sp(dragCoeff(), U);
-    UEqn -= dragCoeff()*U.oldTime();
-}
-
-// The unresolved wall film under the shell (spheroidWallContact): its
-// friction pulls the fluid there towards the wall's rest, implicitly
-if (wallFilmCoeff)
-{
-    UEqn += fvm::Sp(wallFilmCoeff(), U);
-    UEqn -= wallFilmSource();
-}
+// The spheroid's implicit drag and wall film (spheroidMomentumSource)
+spheroid.addSup(UEqn);
 
 UEqn.relax();
 

@@ -76,7 +76,7 @@ Description
 #include "checkControlDict.H"
 #include "checkParallelLaunch.H"
 #include "stopSignal.H"
-#include "immersedSpheroid.H"
+#include "spheroidMomentumSource.H"
 #include "reconstructFaceFlux.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -150,20 +150,14 @@ int main(int argc, char *argv[])
 
         cpuPU += immersedSpheroid::cpuSeconds() - cpuPU0;
 
-        if (spheroid)
-        {
-            spheroid->report(U);
-        }
+        spheroid.report(U);
 
         // SIGTERM/SIGINT: this step is written, then the run stops. The
         // spheroid writes last: its marker says the time is complete
         const label stopSig = stopRequest.received();
         stopSig ? runTime.writeNow() : runTime.write();
 
-        if (spheroid)
-        {
-            spheroid->write();
-        }
+        spheroid.write();
 
         runTime.printExecutionTime(Info);
 
@@ -175,10 +169,7 @@ int main(int argc, char *argv[])
         }
     }
 
-    if (spheroid)
-    {
-        spheroid->summary(cpuPU);
-    }
+    spheroid.summary(cpuPU);
 
     Info<< "End\n" << endl;
 

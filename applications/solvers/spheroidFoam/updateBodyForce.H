@@ -30,26 +30,4 @@ License
 fB.primitiveFieldRef() = uniformBodyForce.value();
 fB.correctBoundaryConditions();
 
-if (spheroid)
-{
-    spheroid->correct(U, fB);
-    if (dragCoeff)
-    {
-        spheroid->dragCoefficient(dragCoeff.ref());
-    }
-    if (wallFilmCoeff)
-    {
-        spheroid->wallFilmCoefficient
-        (
-            U, wallFilmCoeff.ref(), wallFilmSource.ref()
-        );
-    }
-
-    if (nuMix)
-    {
-        spheroid->indicator(spheroidIndicator.ref());
-        nuMix.ref() =
-            laminarTransport.nu()
-           *(1 + (spheroid->viscosityRatio() - 1)*spheroidIndicator());
-    }
-}
+spheroid.correct(U, fB, laminarTransport.nu()());

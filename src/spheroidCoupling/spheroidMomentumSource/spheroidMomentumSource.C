@@ -1,0 +1,243 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | spheroidFoam: cancer spheroids in microchannels
+   \\    /   O peration     | built on OpenFOAM: The Open Source CFD Toolbox
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 spheroidFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of spheroidFoam.
+
+    spheroidFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+    spheroidFoam is distributed in the hope that it will be useful, but
+    WITHOUT ANY WARRANTY; without even the implied warranty of
+    MERCHANTABILITY or FITNESS FOR A PARTICULAR PURPOSE.  See the GNU
+    General Public License for more details.
+
+    You should have received a copy of the GNU General Public License
+    along with spheroidFoam (LICENSE).  If not, see
+    <http://www.gnu.org/licenses/>.
+\*---------------------------------------------------------------------------*/
+
+#include "spheroidMomentumSource.H"
+#include "fvm.H"
+#include "fvc.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+using namespace Foam;
+
+// A zero field of the spheroid's (filled every step)
+volScalarField* newSpheroidField
+(
+    const fvMesh& mesh,
+    const word& name,
+    const dimensionSet& dims,
+    const IOobject::writeOption w
+)
+{
+    return new volScalarField
+    (
+        IOobject(name, mesh.time().timeName(), mesh, IOobject::NO_READ, w),
+        mesh,
+        dimensionedScalar(dims, Zero)
+    );
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::spheroidMomentumSource::spheroidMomentumSource
+(
+    Time& runTime,
+    const fvMesh& mesh,
+    const dictionary& turbulenceProperties,
+    const volScalarField& nu
+)
+:
+    spheroid_(immersedSpheroid::New(runTime, mesh))
+{
+    if (!spheroid_)
+    {
+        return;
+    }
+
+    if (spheroid_->implicitDrag())
+    {
+        dragCoeff_.reset
+        (
+            newSpheroidField(mesh, "dragCoeff", inv(dimTime), IOobject::NO_WRITE)
+        );
+        Info<< "Implicit fluid-side drag: beta (U - U^n) in the momentum"
+            << " equation" << nl << endl;
+    }
+
+    if (spheroid_->wallFilmOnFluid())
+    {
+        wallFilmCoeff_.reset
+        (
+            newSpheroidField
+            (
+                mesh, "wallFilmCoeff", inv(dimTime), IOobject::NO_WRITE
+            )
+        );
+        wallFilmSource_.reset
+        (
+            new volVectorField
+            (
+                IOobject
+                (
+                    "wallFilmSource", runTime.timeName(), mesh,
+                    IOobject::NO_READ, IOobject::NO_WRITE
+                ),
+                mesh,
+                dimensionedVector(dimAcceleration, Zero)
+            )
+        );
+        Info<< "Wall film: the momentum sink beta_w U under the shell"
+            << " vertices near the walls" << nl << endl;
+    }
+
+    if (spheroid_->viscosityRatio() != 1)
+    {
+        const word simType(turbulenceProperties.get<word>("simulationType"));
+        if (simType != "laminar")
+        {
+            FatalIOErrorInFunction(turbulenceProperties)
+                << "viscosityRatio " << spheroid_->viscosityRatio() << " of"
+                << " constant/spheroidProperties needs simulationType laminar"
+                << " (" << turbulenceProperties.name() << " has " << simType
+                << ")" << exit(FatalIOError);
+        }
+        indicator_.reset
+        (
+            newSpheroidField
+            (
+                mesh, "spheroidIndicator", dimless, IOobject::AUTO_WRITE
+            )
+        );
+        nuMix_.reset
+        (
+            new volScalarField
+            (
+                IOobject
+                (
+                    "nuMix", runTime.timeName(), mesh,
+                    IOobject::NO_READ, IOobject::NO_WRITE
+                ),
+                nu
+            )
+        );
+        Info<< "Interior viscosity: nu_i/nu_o = "
+            << spheroid_->viscosityRatio()
+            << " through the indicator field spheroidIndicator" << nl << endl;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::spheroidMomentumSource::correct
+(
+    const volVectorField& U,
+    volVectorField& fB,
+    const volScalarField& nu
+)
+{
+    if (!spheroid_)
+    {
+        return;
+    }
+    spheroid_->correct(U, fB);
+    if (dragCoeff_)
+    {
+        spheroid_->dragCoefficient(dragCoeff_.ref());
+    }
+    if (wallFilmCoeff_)
+    {
+        spheroid_->wallFilmCoefficient
+        (
+            U, wallFilmCoeff_.ref(), wallFilmSource_.ref()
+        );
+    }
+    if (nuMix_)
+    {
+        spheroid_->indicator(indicator_.ref());
+        nuMix_.ref() =
+            nu*(1 + (spheroid_->viscosityRatio() - 1)*indicator_());
+    }
+}
+
+
+Foam::tmp<Foam::fvVectorMatrix>
+Foam::spheroidMomentumSource::divDevReff(volVectorField& U) const
+{
+    return
+    (
+        - fvc::div(nuMix_()*dev2(T(fvc::grad(U))))
+        - fvm::laplacian(nuMix_(), U)
+    );
+}
+
+
+void Foam::spheroidMomentumSource::addSup(fvVectorMatrix& UEqn) const
+{
+    const volVectorField& U = UEqn.psi();
+
+    // The implicit part of the drag (frictional implicitFluidDrag): fB
+    // holds the drag at u^n, so beta (U^n - U) moves it to u^{n+1}
+    if (dragCoeff_)
+    {
+        UEqn += fvm::Sp(dragCoeff_(), U);
+        UEqn -= dragCoeff_()*U.oldTime();
+    }
+
+    // The unresolved wall film under the shell (spheroidWallContact): its
+    // friction pulls the fluid there towards the wall's rest, implicitly
+    if (wallFilmCoeff_)
+    {
+        UEqn += fvm::Sp(wallFilmCoeff_(), U);
+        UEqn -= wallFilmSource_();
+    }
+}
+
+
+void Foam::spheroidMomentumSource::report(const volVectorField& U) const
+{
+    if (spheroid_)
+    {
+        spheroid_->report(U);
+    }
+}
+
+
+void Foam::spheroidMomentumSource::write()
+{
+    if (spheroid_)
+    {
+        spheroid_->write();
+    }
+}
+
+
+void Foam::spheroidMomentumSource::summary(const scalar cpuPU) const
+{
+    if (spheroid_)
+    {
+        spheroid_->summary(cpuPU);
+    }
+}
+
+
+// ************************************************************************* //
