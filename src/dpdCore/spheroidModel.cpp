@@ -1,6 +1,7 @@
 #include "spheroidModel.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -14,6 +15,15 @@
 #include "shellContainment.h"
 #include "skalakTriangle.h"
 #include "volumeConstraint.h"
+
+namespace {
+// Elapsed time [s] of the steady clock: a few ns a call (vDSO), against a
+// system call for the process CPU time
+double clockSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+}  // namespace
 
 namespace dpd {
 
@@ -203,14 +213,20 @@ void SpheroidModel::relaxCore() {
 void SpheroidModel::computeForces(const Points& x, const Points& v, Points& f) {
   // Membrane: conservative terms, viscosity and its random force on the
   // first nv_ columns (membraneForces.h; no copies of the shell).
+  double t0 = clockSeconds();
   energies_.membrane =
       membrane_->computeWithViscosity(x, v, viscosity_, vv_.dt(), options_.seed, step_, f);
   // Vertex normals serve only the core (penalty of eq. 6, bounce-back).
   if (nc_ > 0) vertexNormals(membrane_->triangles(), membrane_->geometry().normal, normal_);
+  double t1 = clockSeconds();
+  times_.shell += t1 - t0;
 
   pairForces(x, v, f);
+  t0 = clockSeconds();
+  times_.corePairs += t0 - t1;
   load_.apply(x, nv_, f);
   if (external_) external_(x, v, time(), f);
+  times_.external += clockSeconds() - t0;
 }
 
 void SpheroidModel::pairForces(const Points& x, const Points& v, Points& f) {
@@ -305,14 +321,21 @@ void SpheroidModel::bounceBack() {
 }
 
 void SpheroidModel::step() {
+  const double t0 = clockSeconds();
   vv_.drift(s_);
+  const double t1 = clockSeconds();
   bounceBack();
+  const double t2 = clockSeconds();
+  times_.integrator += t1 - t0;
+  times_.bounceBack += t2 - t1;
   ++step_;
   const Points& vt = vv_.predictsSeparately() ? s_.vTilde : s_.v;
   s_.f.setZero();
   computeForces(s_.x, vt, s_.f);
+  const double t3 = clockSeconds();
   vv_.kick(s_);
   checkFinite();
+  times_.integrator += clockSeconds() - t3;
 }
 
 namespace {

@@ -86,6 +86,14 @@ struct SpheroidEnergies {
   double corePairs = 0.0;  // conservative DPD energy, eq. 2
 };
 
+// Time [s, steady clock] spent in each phase of the force evaluations and
+// step(), summed over the steps: the membrane forces (shell), the core pairs with the
+// containment penalty, the bounce-back, the external callback (load and
+// coupling) and the integrator's drift and kick
+struct StepTimes {
+  double shell = 0, corePairs = 0, bounceBack = 0, external = 0, integrator = 0;
+};
+
 class SpheroidModel {
  public:
   // External force callback: adds forces to f (3 x (Nv + Nc)) for the
@@ -141,6 +149,9 @@ class SpheroidModel {
   TriMesh shell() const;  // current shell as a mesh
   const SpheroidEnergies& energies() const { return energies_; }
 
+  // The CPU time of the phases of step() so far (StepTimes)
+  const StepTimes& stepTimes() const { return times_; }
+
   // Kinetic temperatures (equipartition, 3 dof per particle, velocities
   // relative to the group's mean) of the shell and of the core.
   double shellTemperature() const;
@@ -175,6 +186,7 @@ class SpheroidModel {
   ParticleState s_;
   std::uint64_t step_ = 0;
   SpheroidEnergies energies_;
+  StepTimes times_;
 
   // Scratch, sized once
   Points xShell_, fShell_, normal_;

@@ -33,6 +33,8 @@ License
 // spheroid's own terms (spheroidMomentumSource: with an interior viscosity
 // its mixture viscosity's stress)
 
+addProfiling(UEqn, "spheroidFoam::UEqn");
+
 MRF.correctBoundaryVelocity(U);
 
 tmp<fvVectorMatrix> tUEqn
@@ -83,3 +85,5 @@ if (pimple.momentumPredictor())
 
     fvOptions.correct(U);
 }
+
+endProfiling(UEqn);

@@ -28,6 +28,8 @@ License
     <http://www.gnu.org/licenses/>.
 \*---------------------------------------------------------------------------*/
 
+addProfiling(pEqn, "spheroidFoam::pEqn");
+
 volScalarField rAU(1.0/UEqn.A());
 volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
 surfaceScalarField phiHbyA

@@ -126,7 +126,10 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        #include "updateBodyForce.H"
+        {
+            addProfiling(spheroid, "spheroidFoam::spheroid");
+            #include "updateBodyForce.H"
+        }
 
         const scalar cpuPU0 = immersedSpheroid::cpuSeconds();
 
@@ -150,14 +153,20 @@ int main(int argc, char *argv[])
 
         cpuPU += immersedSpheroid::cpuSeconds() - cpuPU0;
 
-        spheroid.report(U);
+        {
+            addProfiling(report, "spheroidFoam::report");
+            spheroid.report(U);
+        }
 
         // SIGTERM/SIGINT: this step is written, then the run stops. The
         // spheroid writes last: its marker says the time is complete
         const label stopSig = stopRequest.received();
         stopSig ? runTime.writeNow() : runTime.write();
 
-        spheroid.write();
+        {
+            addProfiling(write, "spheroidFoam::spheroidWrite");
+            spheroid.write();
+        }
 
         runTime.printExecutionTime(Info);
 

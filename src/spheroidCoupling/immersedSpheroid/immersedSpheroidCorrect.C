@@ -28,6 +28,8 @@ License
 #include "immersedSpheroid.H"
 
 #include <ctime>
+#include "OFstream.H"
+#include "Tuple2.H"
 
 // * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
 
@@ -331,20 +333,55 @@ void Foam::immersedSpheroid::summary(const scalar cpuPU) const
 {
     const scalar n = max(nSteps_, label(1));
     const scalar total = cpuPU + cpuInterp_ + cpuDpd_ + cpuSpread_;
+    const scalar share = 100/max(total, VSMALL);
+
+    // The DPD phases (shares of their summed clock time, applied to the
+    // sub-steps' CPU time)
+    const dpd::StepTimes& st = model_->stepTimes();
+    const scalar dpdClock =
+        st.shell + st.corePairs + st.bounceBack + st.external + st.integrator;
+    const scalar dpdScale = cpuDpd_/max(dpdClock, VSMALL);
+    const List<Tuple2<word, scalar>> phases
+    ({
+        {"pressureVelocity", cpuPU},
+        {"interpolation", cpuInterp_},
+        {"spreading", cpuSpread_},
+        {"dpdSubSteps", cpuDpd_},
+        {"dpdShell", dpdScale*st.shell},
+        {"dpdCorePairsAndContainment", dpdScale*st.corePairs},
+        {"dpdBounceBack", dpdScale*st.bounceBack},
+        {"dpdLoadAndCoupling", dpdScale*st.external},
+        {"dpdIntegrator", dpdScale*st.integrator}
+    });
+
     Info<< nl << "spheroidFoam CPU time per fluid step (" << nSteps_
         << " steps, " << nSub_ << " DPD sub-steps each, " << model_->numShell()
-        << " shell vertices + " << model_->numCore() << " core):" << nl
-        << "    pressure-velocity      " << cpuPU/n << " s ("
-        << 100*cpuPU/max(total, VSMALL) << " %)" << nl
-        << "    stencil + interpolate  " << cpuInterp_/n << " s ("
-        << 100*cpuInterp_/max(total, VSMALL) << " %)" << nl
-        << "    spread                 " << cpuSpread_/n << " s ("
-        << 100*cpuSpread_/max(total, VSMALL) << " %)" << nl
-        << "    DPD sub-steps          " << cpuDpd_/n << " s ("
-        << 100*cpuDpd_/max(total, VSMALL) << " %)" << nl
-        << "    coupling + DPD share   "
-        << 100*(cpuInterp_ + cpuSpread_ + cpuDpd_)/max(total, VSMALL)
-        << " %" << nl << endl;
+        << " shell vertices + " << model_->numCore() << " core):" << nl;
+    for (const auto& p : phases)
+    {
+        Info<< "    " << p.first() << ": " << p.second()/n << " s ("
+            << share*p.second() << " %)" << nl;
+    }
+    Info<< "    coupling + DPD share: "
+        << share*(cpuInterp_ + cpuSpread_ + cpuDpd_) << " %" << nl << endl;
+
+    if (Pstream::master())
+    {
+        OFstream os
+        (
+            runTime_.globalPath()/"postProcessing"/"spheroid"
+           /runTime_.timeName(runTime_.startTime().value())/"profile.dat"
+        );
+        os  << "# profile.dat: CPU time of the master per fluid step, by"
+            << " phase (" << nSteps_ << " steps, " << nSub_ << " DPD"
+            << " sub-steps each); the dpd* rows after dpdSubSteps split it"
+            << nl << "# phase secondsPerStep percentOfStep" << nl;
+        for (const auto& p : phases)
+        {
+            os  << p.first() << ' ' << p.second()/n << ' '
+                << share*p.second() << nl;
+        }
+    }
 }
 
 
