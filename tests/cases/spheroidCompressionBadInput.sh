@@ -48,7 +48,7 @@ expectFailure "missing entry" $props '/^bendingRigidity/d' \
 expectFailure "misspelt entry" $props 's/^membraneViscosity /membraneViscocity /' \
     "Unknown entry 'membraneViscocity'" "$props"
 expectFailure "negative force" constant/spheroidProperties.test 's/force 560e-12/force -560e-12/' \
-    "Entry 'force' = -5.6e-10 \[N\]" "spheroidProperties.load" "expected a finite value > 0"
+    "Entry 'force' = -5.6e-10 \[N\]" "spheroidProperties.load" "expected a value in (0, 1\]"
 expectFailure "unknown load type" $props 's/type            compression;/type            squeeze;/' \
     "Unknown spheroidLoad type squeeze" "Valid spheroidLoad types" "compression" "poles" "$props"
 expectFailure "deltaT above the stability limit" system/controlDict.test 's/deltaT 4e-5/deltaT 5e-5/' \

@@ -58,6 +58,12 @@ walled="blockMesh -dict system/blockMeshDict.walls > log.blockMesh 2>&1"
 expectFail lubricationNotDict "$walled;
     foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication yes; }' $sp >/dev/null" \
     "Entry 'lubrication'" "must be a" "sub-dictionary"
+expectFail wallRangeInMicrons "$walled;
+    foamDictionary -entry wall -set '{ range 2; strength 1e-9; }' $sp >/dev/null" \
+    "Entry 'range' = 2 \[m\]" "expected a value in (0, 0.001\]"
+expectFail wallStrengthTooLarge "$walled;
+    foamDictionary -entry wall -set '{ range 2e-6; strength 50; }' $sp >/dev/null" \
+    "Entry 'strength' = 50 \[N\]" "expected a value in (0, 1\]"
 expectFail lubricationMisspelt "$walled;
     foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { minGapp 1e-7; } }' $sp >/dev/null" \
     "minGapp" "actsOn" "minGap" "thermalNoise" "resolvedPart"

@@ -84,7 +84,7 @@ void Foam::immersedSpheroid::readControls()
             << " [N] enter the kinematic momentum equation as f/rho)"
             << exit(FatalIOError);
     }
-    rho_ = getPositive(transport, "rho", "kg/m^3");
+    rho_ = getInRange(transport, "rho", 0, 1e5, true, false, "kg/m^3");
 
     // nu [m2/s] of a Newtonian fluid: the frictional coupling's fluid-side
     // bound (fluidDrag); other viscosity models use the inertial bound

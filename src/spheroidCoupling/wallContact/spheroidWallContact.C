@@ -66,8 +66,8 @@ Foam::spheroidWallContact::spheroidWallContact
 {
     using namespace spheroidFoam;
     checkEntries(dict, {"patches", "range", "strength", "lubrication"});
-    range_ = getPositive(dict, "range", "m");
-    strength_ = getPositive(dict, "strength", "N");
+    range_ = getInRange(dict, "range", 0, 1e-3, true, false, "m");
+    strength_ = getInRange(dict, "strength", 0, 1, true, false, "N");
 
     const polyBoundaryMesh& pbm = mesh.boundaryMesh();
     labelList patchIDs;

@@ -114,13 +114,13 @@ Usage
     \table
         Property | Description                              | Required | Default
         patches  | wall patch names or regular expressions  | no  | all wall patches
-        range    | distance below which the force acts [m]  | yes |
-        strength | force at contact, d = 0 [N]              | yes |
+        range    | distance below which the force acts [m], (0, 1e-3] | yes |
+        strength | force at contact, d = 0 [N], (0, 1]       | yes |
         lubrication | sub-grid film shear (above)           | no  | none
         actsOn   | fluid or membrane (above)                | no  | fluid
         resolvedPart | assumed or measured (fluid only, above) | no | assumed
-        minGap   | gap below which the film friction stays that of minGap [m] | no | range/10
-        maxGap   | the film's largest thickness: vertices nearer the wall are in it (assumed: and nearer than d_P) [m] | no | d_P of each wall face
+        minGap   | gap below which the film friction stays that of minGap [m], (0, 1e-3] | no | range/10
+        maxGap   | the film's largest thickness: vertices nearer the wall are in it (assumed: and nearer than d_P) [m], (0, 1e-3] | no | d_P of each wall face
         thermalNoise | the film friction's random force (membrane only: an error with fluid) | no | true
     \endtable
 

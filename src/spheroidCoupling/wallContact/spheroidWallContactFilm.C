@@ -111,7 +111,7 @@ void Foam::spheroidWallContact::readLubrication
     scalar minGap = 0.1*range_;
     if (dict.found("minGap", keyType::LITERAL))
     {
-        minGap = getPositive(dict, "minGap", "m");
+        minGap = getInRange(dict, "minGap", 0, 1e-3, true, false, "m");
     }
     // The film on the fluid is a momentum sink without a random force (the
     // fluid carries none): a noise switch there would be silently ignored
@@ -126,7 +126,7 @@ void Foam::spheroidWallContact::readLubrication
     maxGap_ = 0;
     if (dict.found("maxGap", keyType::LITERAL))
     {
-        maxGap_ = getPositive(dict, "maxGap", "m");
+        maxGap_ = getInRange(dict, "maxGap", 0, 1e-3, true, false, "m");
         if (maxGap_ <= minGap)
         {
             FatalIOErrorInFunction(dict)

@@ -170,7 +170,7 @@ void Foam::spheroidProperties::readOptions()
                 << membraneLawNames[options_.law] << ')'
                 << exit(FatalIOError);
         }
-        options_.skalakC = getPositive(d, "skalakC", "");
+        options_.skalakC = getInRange(d, "skalakC", 0, 1e4, true, false, "");
     }
     options_.restLength = restLengthNames.getOrDefault
     (

@@ -47,7 +47,7 @@ namespace spheroidLoads
 Foam::spheroidLoads::compression::compression(const dictionary& dict)
 :
     spheroidLoad(dict),
-    force_(spheroidFoam::getPositive(dict, "force", "N")),
+    force_(spheroidFoam::getInRange(dict, "force", 0, 1, true, false, "N")),
     contactFraction_
     (
         spheroidFoam::getInRangeOrDefault

@@ -68,7 +68,7 @@ Usage
     \table
         Property        | Description                         | Required | Default
         type            | compression                         | yes |
-        force           | F [N] on each side (> 0)            | yes |
+        force           | F [N] on each side, (0, 1]          | yes |
         contactFraction | fraction of the vertices per side, (0, 0.125] | no | 0.05
     \endtable
 

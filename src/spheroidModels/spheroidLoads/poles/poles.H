@@ -72,7 +72,7 @@ Usage
     \table
         Property        | Description                          | Required | Default
         type            | poles                                | yes |
-        force           | F [N] on each pole (> 0)             | yes |
+        force           | F [N] on each pole, (0, 1]           | yes |
         axis            | the load axis (non-zero)             | no  | (0 0 1)
         contactFraction | fraction of the vertices per pole, (0, 0.5] | no | one vertex
     \endtable

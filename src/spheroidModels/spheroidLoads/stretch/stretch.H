@@ -54,7 +54,7 @@ Usage
     \table
         Property        | Description                          | Required | Default
         type            | stretch                              | yes |
-        force           | F [N] on each end (> 0)              | yes |
+        force           | F [N] on each end, (0, 1]            | yes |
         axis            | the load axis (non-zero)             | no  | (1 0 0)
         contactFraction | fraction of the vertices per end, (0, 0.5] | no | 0.02
     \endtable

@@ -62,7 +62,7 @@ Foam::scalar Foam::spheroidLoads::tether::readStiffness
     // Unknown entries first: a misspelt stiffness is named as such
     spheroidFoam::checkEntries(dict, {"type", "stiffness", "position"});
 
-    return spheroidFoam::getPositive(dict, "stiffness", "N/m");
+    return spheroidFoam::getInRange(dict, "stiffness", 0, 1e3, true, false, "N/m");
 }
 
 

@@ -76,7 +76,7 @@ Usage
     \table
         Property  | Description                         | Required | Default
         type      | tether                              | yes |
-        stiffness | k [N/m] (> 0)                       | yes |
+        stiffness | k [N/m], (0, 1e3]                   | yes |
         position  | anchor x0 [m]                       | no  | the reference shell's centroid
     \endtable
 

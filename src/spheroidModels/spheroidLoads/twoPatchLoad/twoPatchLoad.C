@@ -58,7 +58,7 @@ Foam::spheroidLoads::twoPatchLoad::twoPatchLoad
 )
 :
     spheroidLoad(dict),
-    force_(spheroidFoam::getPositive(dict, "force", "N")),
+    force_(spheroidFoam::getInRange(dict, "force", 0, 1, true, false, "N")),
     axis_(spheroidFoam::getDirectionOrDefault(dict, "axis", defaultAxis)),
     contactFraction_
     (

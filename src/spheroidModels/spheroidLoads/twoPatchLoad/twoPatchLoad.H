@@ -59,7 +59,7 @@ Usage
     \table
         Property        | Description                          | Required | Default
         type            | poles or stretch                     | yes |
-        force           | F [N] on each end (> 0)              | yes |
+        force           | F [N] on each end, (0, 1]            | yes |
         axis            | the load axis (non-zero)             | no  | model's
         contactFraction | fraction of the vertices per end, (0, 0.5] | no | model's
     \endtable
