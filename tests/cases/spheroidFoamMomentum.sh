@@ -51,10 +51,10 @@ check() {  # check <coupling> <min fraction transferred>
     # would be off by O(1))
     if [ "$1" = frictional ]
     then
-        local line Kf MfDt nu dt L n
-        line=$(grep -m1 '^Fluid-side stiffness' log.spheroidFoam) || fail "no K_f line in the log"
-        Kf=$(echo "$line" | sed -n 's/.*all vertices together): \([^ ]*\) kg\/s.*/\1/p')
-        MfDt=$(echo "$line" | sed -n 's/.*M_f\/deltaT: \([^ ]*\) kg\/s.*/\1/p')
+        local Kf MfDt nu dt L n setup=postProcessing/spheroid/0/setup.dat
+        Kf=$(awk '$1 == "fluidStiffness" { print $2 }' $setup)
+        MfDt=$(awk '$1 == "fluidMassByDeltaT" { print $2 }' $setup)
+        [ -n "$Kf" ] && [ -n "$MfDt" ] || fail "no fluidStiffness or fluidMassByDeltaT in $setup"
         nu=$(foamDictionary -entry nu -value constant/transportProperties | awk '{ print $NF }')
         dt=$(foamDictionary -entry deltaT -value system/controlDict)
         n=$(foamDictionary -entry n -value system/blockMeshDict)

@@ -57,11 +57,17 @@ noise=""; [ "$on" = membrane ] && noise="thermalNoise false;"   # the fluid's fi
 gap=""; [ -n "$maxGap" ] && gap="maxGap $maxGap;"
 (setUp "$l" "{ range 3e-6; strength 1e-9; lubrication { actsOn $on; resolvedPart $part; $noise $gap } }" "$slide" \
     && spheroidFoam > log.spheroidFoam 2>&1) || fail "sliding with the film on the $on: the run failed (see $l)"
-setup=$(grep "^Wall lubrication: on the $on, mu = " "$l/log.spheroidFoam") || fail "film ($on, $part): not set up (see $l)"
-echo "$setup"
+# setup.dat: name value unit
+setup=$l/postProcessing/spheroid/0/setup.dat
+value() { awk -v k="$1" '$1 == k { print $2 }' "$setup"; }
+[ -n "$(value filmViscosity)" ] || fail "film ($on, $part): not set up (no filmViscosity in $setup)"
+onFluid=$([ "$on" = fluid ] && echo 1 || echo 0)
+echo "film ($on, $part): $(grep -v '^#' "$setup" | grep '^film\|^wallCell' | tr '\n' ' ')"
 # mu = rho nu (1000 x 1e-6), minGap = range/10, d_P = h/2 = 3 um on the 6 um cells
-echo "$setup" | awk '{ ok = ($8 == 0.001 && $12 == 3e-07 && ($17 - 3e-6)^2 < 1e-20 && ($19 - 3e-6)^2 < 1e-20)
-    exit !ok }' || fail "film ($on, $part): not mu = 0.001 Pa s, minGap 3e-07 m, d_P 3e-06 m throughout"
+awk -v a="$(value filmActsOnFluid)" -v f="$onFluid" -v mu="$(value filmViscosity)" -v g="$(value filmMinGap)" \
+    -v d0="$(value wallCellDistanceMin)" -v d1="$(value wallCellDistanceMax)" \
+    'BEGIN { ok = (a == f && (mu - 0.001)^2 < 1e-24 && (g - 3e-7)^2 < 1e-28 && (d0 - 3e-6)^2 < 1e-20 && (d1 - 3e-6)^2 < 1e-20)
+    exit !ok }' || fail "film ($on, $part): not on the $on with mu = 0.001 Pa s, minGap 3e-07 m, d_P 3e-06 m throughout ($setup)"
 pass "film ($on, $part): mu = rho nu, minGap = range/10, d_P = h/2 on every wall face"
 # wall.dat: time distance inRange filmForceX Y Z filmVertices
 grep -v '^#' "$l/postProcessing/spheroid/0/wall.dat" | awk '{ print $4, $7 }' > "$l/film.dat"
@@ -71,8 +77,8 @@ assertLess 0 "$nFilm" "film ($on, $part): shell vertices came into the film (up 
 if [ -n "$maxGap" ]
 then
     # the film to maxGap = 2 d_P: the vertices between d_P and maxGap join it
-    echo "$setup" | grep -q "the film where d < maxGap $maxGap m" \
-        || fail "film ($on, $part, maxGap $maxGap): not set up to maxGap (see $l)"
+    awk -v g="$(value filmMaxGap)" -v m="$maxGap" 'BEGIN { exit !((g - m)^2 < 1e-24) }' \
+        || fail "film ($on, $part, maxGap $maxGap): not set up to maxGap ($setup)"
     assertLess "$nFilmDP" "$nFilm" "film ($on, $part): more vertices in the film to maxGap $maxGap m than to d_P = 3 um (largest counts)"
 elif [ "$on:$part" = fluid:measured ]
 then

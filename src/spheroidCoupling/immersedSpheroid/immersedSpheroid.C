@@ -186,11 +186,7 @@ void Foam::immersedSpheroid::createModel()
         );
         momentumDat_.reset
         (
-            new OFstream
-            (
-                runTime_.globalPath()/"postProcessing"/"spheroid"
-               /runTime_.timeName()/"momentum.dat"
-            )
+            new OFstream(outputFile("momentum.dat"))
         );
         momentumDat_->precision(17);
         *momentumDat_
@@ -205,11 +201,7 @@ void Foam::immersedSpheroid::createModel()
 
         balanceDat_.reset
         (
-            new OFstream
-            (
-                runTime_.globalPath()/"postProcessing"/"spheroid"
-               /runTime_.timeName()/"balance.dat"
-            )
+            new OFstream(outputFile("balance.dat"))
         );
         balanceDat_->precision(17);
         *balanceDat_
@@ -244,6 +236,43 @@ void Foam::immersedSpheroid::createModel()
         runTime_, dict, props_.options().seed, params_.prestress,
         deltaT_/nSub_, *model_, data_.get()
     );
+}
+
+
+Foam::fileName Foam::immersedSpheroid::outputFile(const word& name) const
+{
+    return
+        runTime_.globalPath()/"postProcessing"/"spheroid"
+       /runTime_.timeName(runTime_.startTime().value())/name;
+}
+
+
+void Foam::immersedSpheroid::writeSetup
+(
+    const scalar Kf,
+    const scalar MfByDeltaT
+) const
+{
+    if (!Pstream::master())
+    {
+        return;
+    }
+    OFstream os(outputFile("setup.dat"));
+    os.precision(17);
+    os  << "# setup.dat: derived set-up values of the coupled run, SI"
+        << nl << "# name value unit" << nl
+        << "fluidStiffness " << Kf << " kg/s" << nl
+        << "fluidMassByDeltaT " << MfByDeltaT << " kg/s" << nl;
+    if (wall_.valid() && wall_->lubricated())
+    {
+        const scalarList s(wall_->filmSetup());
+        os  << "filmActsOnFluid " << label(wallFilmOnFluid()) << " -" << nl
+            << "filmViscosity " << s[0] << " Pa.s" << nl
+            << "filmMinGap " << s[1] << " m" << nl
+            << "filmMaxGap " << s[2] << " m" << nl
+            << "wallCellDistanceMin " << s[3] << " m" << nl
+            << "wallCellDistanceMax " << s[4] << " m" << nl;
+    }
 }
 
 
@@ -324,11 +353,7 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
         {
             wallDat_.reset
             (
-                new OFstream
-                (
-                    runTime_.globalPath()/"postProcessing"/"spheroid"
-                   /runTime_.timeName()/"wall.dat"
-                )
+                new OFstream(outputFile("wall.dat"))
             );
             wallDat_->precision(17);
             *wallDat_
@@ -372,6 +397,7 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
     Info<< "Fluid-side stiffness of the coupling (force per velocity change"
         << " in one fluid step, all vertices together): " << Kf << " kg/s"
         << " (inertia alone, M_f/deltaT: " << Mf/deltaT_ << " kg/s)" << nl;
+    writeSetup(Kf, Mf/deltaT_);
 
     spheroidCouplingContext ctx
     {

@@ -239,6 +239,13 @@ class immersedSpheroid
         //- Shell vertex positions [m]
         tmp<pointField> shellPoints() const;
 
+        //- postProcessing/spheroid/<start time>/name (the master writes)
+        fileName outputFile(const word& name) const;
+
+        //- postProcessing/spheroid/<start>/setup.dat: the fluid-side
+        //  stiffness Kf and M_f/deltaT [kg/s], the wall film's set-up
+        void writeSetup(const scalar Kf, const scalar MfByDeltaT) const;
+
         //- Response at each vertex when all vertices push with a unit
         //  force and each cell answers a force density with perCell (b),
         //  or with 1 (b1)

@@ -367,11 +367,7 @@ void Foam::immersedSpheroid::summary(const scalar cpuPU) const
 
     if (Pstream::master())
     {
-        OFstream os
-        (
-            runTime_.globalPath()/"postProcessing"/"spheroid"
-           /runTime_.timeName(runTime_.startTime().value())/"profile.dat"
-        );
+        OFstream os(outputFile("profile.dat"));
         os  << "# profile.dat: CPU time of the master per fluid step, by"
             << " phase (" << nSteps_ << " steps, " << nSub_ << " DPD"
             << " sub-steps each); the dpd* rows after dpdSubSteps split it"

@@ -58,6 +58,8 @@ Foam::spheroidWallContact::spheroidWallContact
     vertexArea_(),
     searchRadius_(0),
     maxGap_(0),
+    filmViscosity_(0),
+    filmMinGap_(0),
     filmOnFluid_(false),
     measuredResolved_(false),
     localTriPatch_(),

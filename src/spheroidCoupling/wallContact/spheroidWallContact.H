@@ -190,6 +190,9 @@ class spheroidWallContact
         //  film ends at each wall face's d_P
         scalar maxGap_;
 
+        //- The film's viscosity [Pa s] and smallest gap [m], as given
+        scalar filmViscosity_, filmMinGap_;
+
         //- The film's friction a momentum sink of the fluid (else a force
         //  on the shell vertices)
         bool filmOnFluid_;
@@ -279,6 +282,17 @@ public:
         bool lubricated() const
         {
             return bool(lubrication_);
+        }
+
+        //- The film's set-up, SI: viscosity [Pa s], minGap and maxGap [m]
+        //  (0: each face's d_P), the smallest and largest d_P [m]
+        scalarList filmSetup() const
+        {
+            return
+            {
+                filmViscosity_, filmMinGap_, maxGap_,
+                min(cellDistance_), max(cellDistance_)
+            };
         }
 
         //- Whether it acts on the fluid (actsOn fluid)

@@ -139,6 +139,8 @@ void Foam::spheroidWallContact::readLubrication
         !filmOnFluid_
      && dict.getOrDefault<bool>("thermalNoise", true, keyType::LITERAL);
 
+    filmViscosity_ = mu;
+    filmMinGap_ = minGap;
     lubrication_.reset(new dpd::WallLubrication);
     lubrication_->viscosity = units_.viscosityToModel(mu);
     lubrication_->minGap = units_.lengthToModel(minGap);
