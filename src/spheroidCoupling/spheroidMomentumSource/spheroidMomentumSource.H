@@ -40,7 +40,8 @@ Usage
     \verbatim
     spheroidMomentumSource spheroid(runTime, mesh, *turbulence, nu);
     spheroid.correct(U, fB, nu);                 // before the PIMPLE loop
-    fvVectorMatrix UEqn(... + spheroid.divDevReff(U, turbulence()) ...);
+    ... + (spheroid.mixtureViscosity() ? spheroid.divDevReff(U)
+                                       : turbulence->divDevReff(U))
     spheroid.addSup(UEqn);
     \endverbatim
 

@@ -29,9 +29,9 @@ Function
 
 Description
     The value of a mode entry (a word from a fixed set) as its enumeration:
-    the default if an optional entry is absent, a FatalIOErrorInLookup naming the
-    file, the entry, the valid words and what each means if it holds
-    another word.
+    the default if an optional entry is absent, a FatalIOErrorInLookup
+    naming the file, the entry, the valid words and what each means if it
+    holds another word.
 
 Usage
     \verbatim
