@@ -46,7 +46,12 @@ void vertexNormals(const std::vector<Triangle>& tri, const Points& triNormal, Po
 // (x, tri): ~1 inside, ~0 outside.
 double windingNumber(const Points& x, const std::vector<Triangle>& tri, const Vec3& p);
 
-// Number of the points q (3 x N) that lie outside the closed surface.
+// Number of the points q (3 x N) that lie outside the closed surface
+// (winding number < 1/2): the signed count of the surface's crossings by a
+// ray along +z, the triangles binned on an (x, y) grid; the rare ray that
+// grazes an edge or a vertex, and a point on the surface, take
+// windingNumber. O(N sqrt(triangles)) against windingNumber's
+// O(N triangles).
 int countOutside(const Points& x, const std::vector<Triangle>& tri, const Points& q);
 
 }  // namespace dpd
