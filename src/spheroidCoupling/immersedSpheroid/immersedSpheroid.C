@@ -36,6 +36,7 @@ License
 #include "derivedProperties.h"
 #include "shapeObservables.h"
 
+#include <chrono>
 #include <cmath>
 #include <ctime>
 
@@ -318,6 +319,7 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
     cpuInterp_(0),
     cpuDpd_(0),
     cpuSpread_(0),
+    wallClock_(0),
     nSteps_(0)
 {
     const dictionary& dict = props_.dict();
@@ -455,7 +457,13 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
             load_->addForce(x, nv, f);
             if (wall_.valid())
             {
+                const auto t0 = std::chrono::steady_clock::now();
                 wall_->addForces(x, v, nv, model_->stepCount(), f);
+                wallClock_ +=
+                    std::chrono::duration<double>
+                    (
+                        std::chrono::steady_clock::now() - t0
+                    ).count();
             }
             Fext_ = dpd::Vec3(f.leftCols(nv).rowwise().sum()) - before;
             coupling_->force(x, v, model_->stepCount(), u_, f, Fc_);

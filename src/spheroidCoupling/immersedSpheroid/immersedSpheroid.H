@@ -225,6 +225,10 @@ class immersedSpheroid
 
         //- CPU time [s]: interpolation (+ stencil), DPD sub-steps, spreading
         scalar cpuInterp_, cpuDpd_, cpuSpread_;
+
+        //- Steady-clock time [s] of the wall contact in the DPD sub-steps
+        //  (a part of the model's external phase, dpd::StepTimes)
+        scalar wallClock_;
         label nSteps_;
 
 

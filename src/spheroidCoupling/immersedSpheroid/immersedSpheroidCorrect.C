@@ -350,7 +350,8 @@ void Foam::immersedSpheroid::summary(const scalar cpuPU) const
         {"dpdShell", dpdScale*st.shell},
         {"dpdCorePairsAndContainment", dpdScale*st.corePairs},
         {"dpdBounceBack", dpdScale*st.bounceBack},
-        {"dpdLoadAndCoupling", dpdScale*st.external},
+        {"dpdWallContact", dpdScale*wallClock_},
+        {"dpdLoadAndCoupling", dpdScale*(st.external - wallClock_)},
         {"dpdIntegrator", dpdScale*st.integrator}
     });
 
