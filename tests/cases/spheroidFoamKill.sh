@@ -5,8 +5,9 @@
 # After each kill:
 # - a start from a latest time without the marker 'complete' (a write cut
 #   short) is refused, and writes nothing;
-# - the times without the marker are removed and the run continues
-#   (startFrom latestTime).
+# - the times without the marker are removed (the first, 0, holds the
+#   user's fields: a first spheroid write cut short there is replaced by
+#   the next start) and the run continues (startFrom latestTime).
 # At the end the fluid fields and the spheroid state are identical, bit for
 # bit, to those of the uninterrupted run. dpdSpheroidFoam is killed the
 # same way. KILL_SEED=<n> repeats a sequence of kill moments.
@@ -32,10 +33,12 @@ times() { (cd "$1" && ls -d [0-9]* 2>/dev/null | grep -E "^[0-9.eE+-]+$" | sort 
 # kills the solver as often, then lets it finish; prints the number of
 # times it found cut short
 killedRuns() {
-    local dir=$1 solver=$2 kills=$3 lo=$4 hi=$5 cut=0 k delay t before
+    local dir=$1 solver=$2 kills=$3 lo=$4 hi=$5 cut=0 k delay t before first
     for ((k = 1; k <= kills; k++)); do
-        delay=$(awk -v r=$RANDOM -v lo="$lo" -v hi="$hi" \
-            'BEGIN { printf "%.3f", lo + (hi - lo) * r / 32767 }')
+        # the first kill early, in the start-up or its first write
+        delay=$(awk -v r=$RANDOM -v lo="$lo" -v hi="$hi" -v k=$k \
+            'BEGIN { if (k == 1) { lo = 0.02; hi = 0.3 }
+                     printf "%.3f", lo + (hi - lo) * r / 32767 }')
         (cd "$dir" && exec $solver > log.run$k 2>&1) &
         local pid=$!
         sleep "$delay"
@@ -43,8 +46,11 @@ killedRuns() {
         wait $pid 2>/dev/null
         grep -q "^End" "$dir/log.run$k" && break
 
+        # The first time (0) holds the user's fields; a spheroid write cut
+        # short there is a fresh start's, which the next start replaces
+        first=$(times "$dir" | head -1)
         t=$(times "$dir" | tail -1)
-        if [ ! -f "$dir/$t/spheroid/complete" ]; then
+        if [ "$t" != "$first" ] && [ ! -f "$dir/$t/spheroid/complete" ]; then
             cut=$((cut + 1))
             before=$(times "$dir" | tr '\n' ' ')
             (cd "$dir" && $solver > log.refused$k 2>&1) \
@@ -54,7 +60,7 @@ killedRuns() {
             [ "$(times "$dir" | tr '\n' ' ')" = "$before" ] \
                 || fail "$solver: the refused start from $t wrote a time"
         fi
-        for t in $(times "$dir"); do
+        for t in $(times "$dir" | tail -n +2); do
             [ -f "$dir/$t/spheroid/complete" ] || rm -rf "${dir:?}/$t"
         done
     done
