@@ -240,12 +240,40 @@ Foam::label Foam::spheroidWallContact::addForces
     }
     const dpd::CounterRng rng(seed_, step, dpd::rngStream::wallLubrication);
 
+    // A vertex beyond the search radius r feels nothing. One that was D
+    // from every wall when last searched, and has moved less than D - r
+    // since, is still beyond r (triangle inequality): it is skipped. The
+    // look-out search (to 4 r) only sets D; the forces come from the
+    // search to r, as without the skip
+    const scalar r = lub ? searchRadius_ : range_;
+    if (clearance_.size() != nShell)
+    {
+        searchedAt_.setSize(nShell);
+        clearance_.setSize(nShell, -1);
+    }
+
     for (label i = 0; i < nShell; ++i)
     {
         const point X(L*x(0, i), L*x(1, i), L*x(2, i));
+        if
+        (
+            clearance_[i] > r
+         && magSqr(X - searchedAt_[i]) < sqr(clearance_[i] - r)
+        )
+        {
+            continue;
+        }
         vector dir;
         label t;
-        const scalar d = distance(X, lub ? searchRadius_ : range_, dir, t);
+        const scalar D = distance(X, 4*r, dir, t);
+        if (D >= r)
+        {
+            searchedAt_[i] = X;
+            clearance_[i] = D;
+            continue;
+        }
+        clearance_[i] = -1;
+        const scalar d = distance(X, r, dir, t);
         if (d >= range_ && !lub)
         {
             continue;

@@ -207,6 +207,13 @@ class spheroidWallContact
         //- Per wall triangle (all processors): its cell's velocity [m/s]
         mutable vectorField wallCellU_;
 
+        //- Per shell vertex, for addForces to skip the vertices that are
+        //  still beyond the search radius: where it was at its last search
+        //  [m], and its distance then from every wall [m] (a lower bound;
+        //  -1: search again)
+        mutable pointField searchedAt_;
+        mutable scalarField clearance_;
+
 
     // Private Member Functions
 
