@@ -242,9 +242,9 @@ Foam::label Foam::spheroidWallContact::addForces
 
     // A vertex beyond the search radius r feels nothing. One that was D
     // from every wall when last searched, and has moved less than D - r
-    // since, is still beyond r (triangle inequality): it is skipped. The
-    // look-out search (to 4 r) only sets D; the forces come from the
-    // search to r, as without the skip
+    // since, is still beyond r (triangle inequality): it is skipped. A
+    // search to r that finds no wall is followed by a look-out to 4 r,
+    // which only sets D; the forces come from the search to r alone
     const scalar r = lub ? searchRadius_ : range_;
     if (clearance_.size() != nShell)
     {
@@ -265,15 +265,14 @@ Foam::label Foam::spheroidWallContact::addForces
         }
         vector dir;
         label t;
-        const scalar D = distance(X, 4*r, dir, t);
-        if (D >= r)
+        const scalar d = distance(X, r, dir, t);
+        if (t < 0)
         {
             searchedAt_[i] = X;
-            clearance_[i] = D;
+            clearance_[i] = distance(X, 4*r, dir, t);
             continue;
         }
         clearance_[i] = -1;
-        const scalar d = distance(X, r, dir, t);
         if (d >= range_ && !lub)
         {
             continue;
