@@ -12,7 +12,11 @@
 # vertices in it than to d_P): launched along the wall as well as at it,
 # the shell meets the film (vertices with d below the wall cells' d_P =
 # 3 um), whose force opposes the sliding at every step, and it slides less
-# far than with the contact alone. About 3 min.
+# far than with the contact alone. Every run has the debug switch of
+# spheroidWallContact on: each DPD step compares the wall forces, in which
+# the vertices still beyond the search radius are not searched again, with
+# those of a search of every vertex, and stops on any difference. About
+# 3 min.
 . "$(dirname "$0")/caseTestFunctions"
 
 setUp() {  # setUp <case> <wall dict or none> [velocity]
@@ -24,6 +28,7 @@ setUp() {  # setUp <case> <wall dict or none> [velocity]
     foamDictionary -entry velocity -set "${3:-(0 -2e-2 0)}" $sp >/dev/null
     [ "$2" = none ] || foamDictionary -entry wall -set "$2" $sp >/dev/null
     foamDictionary -entry endTime -set 3e-3 system/controlDict >/dev/null
+    foamDictionary -entry DebugSwitches -set "{ spheroidWallContact 1; }" system/controlDict >/dev/null
 }
 
 w=$(copyTutorial spheroidBox spheroidFoamWall.contact)

@@ -33,6 +33,13 @@ License
 #include "Pstream.H"
 #include "counterRng.h"
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(spheroidWallContact, 0);
+}
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::spheroidWallContact::spheroidWallContact
@@ -252,6 +259,48 @@ Foam::label Foam::spheroidWallContact::addForces
         clearance_.setSize(nShell, -1);
     }
 
+    // The contact force and the film on vertex i, d from wall triangle t
+    // in direction dir, added to fa; 1 if in the contact range
+    const auto addVertex = [&]
+    (
+        const label i,
+        const scalar d,
+        const vector& dir,
+        const label t,
+        dpd::Points& fa
+    ) -> label
+    {
+        label contact = 0;
+        if (d < range_)
+        {
+            const scalar F = d > 0 ? F0*sqr(1 - d/range_) : F0;
+            fa(0, i) += F*dir.x();
+            fa(1, i) += F*dir.y();
+            fa(2, i) += F*dir.z();
+            contact = 1;
+        }
+        if (lub && inFilm(d, t))
+        {
+            const scalar gamma =
+                lub->friction(vertexArea_[i], d/L, cellDistance_[t]/L);
+            if (gamma > 0)
+            {
+                const dpd::Vec3 n(dir.x(), dir.y(), dir.z());
+                const dpd::Vec3 xi
+                (
+                    rng.gaussian(i, 0), rng.gaussian(i, 1), rng.gaussian(i, 2)
+                );
+                dpd::Vec3 fi(dpd::Vec3::Zero());
+                lub->addForce(gamma, n, v.col(i), xi, fi);
+                fa.col(i) += fi;
+            }
+        }
+        return contact;
+    };
+
+    // (debug: the forces of a search of every vertex, to compare)
+    const dpd::Points fBefore(debug ? f : dpd::Points());
+
     for (label i = 0; i < nShell; ++i)
     {
         const point X(L*x(0, i), L*x(1, i), L*x(2, i));
@@ -273,33 +322,33 @@ Foam::label Foam::spheroidWallContact::addForces
             continue;
         }
         clearance_[i] = -1;
-        if (d >= range_ && !lub)
+        nContact += addVertex(i, d, dir, t, f);
+    }
+
+    if (debug)
+    {
+        dpd::Points fAll(fBefore);
+        label nAll = 0;
+        for (label i = 0; i < nShell; ++i)
         {
-            continue;
-        }
-        if (d < range_)
-        {
-            const scalar F = d > 0 ? F0*sqr(1 - d/range_) : F0;
-            f(0, i) += F*dir.x();
-            f(1, i) += F*dir.y();
-            f(2, i) += F*dir.z();
-            ++nContact;
-        }
-        if (lub && t >= 0 && inFilm(d, t))
-        {
-            const scalar gamma =
-                lub->friction(vertexArea_[i], d/L, cellDistance_[t]/L);
-            if (gamma > 0)
+            const point X(L*x(0, i), L*x(1, i), L*x(2, i));
+            vector dir;
+            label t;
+            const scalar d = distance(X, r, dir, t);
+            if (t >= 0)
             {
-                const dpd::Vec3 n(dir.x(), dir.y(), dir.z());
-                const dpd::Vec3 xi
-                (
-                    rng.gaussian(i, 0), rng.gaussian(i, 1), rng.gaussian(i, 2)
-                );
-                dpd::Vec3 fi(dpd::Vec3::Zero());
-                lub->addForce(gamma, n, v.col(i), xi, fi);
-                f.col(i) += fi;
+                nAll += addVertex(i, d, dir, t, fAll);
             }
+        }
+        if (nAll != nContact || fAll != f)
+        {
+            FatalErrorInFunction
+                << "At DPD step " << step << " the wall forces with the"
+                << " skipped searches differ from those of a search of"
+                << " every vertex (" << nContact << " against " << nAll
+                << " vertices in contact, largest force difference "
+                << (fAll - f).cwiseAbs().maxCoeff() << " model units)"
+                << exit(FatalError);
         }
     }
     return nContact;

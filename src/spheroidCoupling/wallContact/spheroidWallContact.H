@@ -48,7 +48,9 @@ Description
     construction (triangulated, the boundary's outward orientation kept),
     and searched with an indexedOctree (triSurfaceSearch), so every
     processor computes the same forces for the whole shell. The wall takes
-    the reaction (the force is external to fluid + particles).
+    the reaction (the force is external to fluid + particles). A vertex
+    still beyond the search radius since its last search is not searched
+    again (exact; DebugSwitches { spheroidWallContact 1; } checks it).
 
     At start, check() refuses (FatalError naming the vertex, its position
     and its distance) a shell that crosses a wall.
@@ -234,6 +236,11 @@ class spheroidWallContact
 
 
 public:
+
+    //- Runtime type information (the debug switch: addForces compares
+    //  its skipped searches with a search of every vertex)
+    ClassName("spheroidWallContact");
+
 
     // Constructors
 
