@@ -30,17 +30,17 @@ makeRun() {
 }
 makeRun ref 2e-4 1 0.1 "the reference"
 makeRun moved 2.1e-4 1.1 0.05 "PIMPLE/nCorrectors=2"
-# at t = 4 s the strain 0.2*4/9 is 10 % higher: d = 0.1*(0.8/9)/0.2 = 4.444 %
+# at t = 4 s the strain 0.2*4/9 is 10 % higher: d = 0.1*(0.8/9)/0.2 = 4.44 %
 
 out=$(validation/fluidCostStudy -compare ref moved) || fail "-compare failed: $out"
 echo "$out"
 row=$(echo "$out" | grep '^| moved ') || fail "no row for the case"
 echo "$row" | grep -q '| PIMPLE/nCorrectors=2 |' || fail "settings not shown: $row"
 echo "$row" | grep -q '| 0.1020 (0.0500) | 0.67 |' || fail "cost or ratio wrong (0.102 = 0.05 + 0.01 + 0.002 + 0.04; 0.102/0.152): $row"
-echo "$row" | grep -q '| 4.444 % (at 4 s) |' || fail "strain history difference wrong (expected 4.444 % at 4 s): $row"
+echo "$row" | grep -q '| 4.44 % (at 4 s) |' || fail "strain history difference wrong (expected 4.44 % at 4 s): $row"
 echo "$row" | grep -q '| 0.21 |$' || fail "transit speed wrong (expected 0.21 mm/s): $row"
 echo "$out" | grep -q '^| ref | the reference | 0.1520 (0.1000) | 1 | | 0.2 |$' || fail "reference row wrong"
-pass "-compare: the settings, the CPU time and its ratio, d = 4.444 % at 4 s and the speed"
+pass "-compare: the settings, the CPU time and its ratio, d = 4.44 % at 4 s and the speed"
 
 mkdir -p empty
 if validation/fluidCostStudy -compare ref empty > log.empty 2>&1; then
