@@ -25,18 +25,25 @@ License
     <http://www.gnu.org/licenses/>.
 \*---------------------------------------------------------------------------*/
 
-// fvc::reconstruct of a face flux with each cell's tensor inverted alone.
-//
-// Why not fvc::reconstruct: on the O-grid tube of tutorials/capsuleDrag,
-// v1912's fvc::reconstruct returned 3e9 (z) in a cell whose six face values
-// were below 0.5 and whose tensor sum_f Sf Sf/|Sf| is well conditioned
-// (det 7e-33 m^6 for components ~2e-11 m^2), and the run diverged in its
-// first step; inverting each cell's tensor alone gives the expected value.
-// Which step of v1912's field inv() goes wrong is not pinned down (its
-// inv(tensorField) treats a mesh as 2-D from the first cell's tensor). 2-D
-// meshes keep fvc::reconstruct (their tensor is singular by construction).
+#ifndef reconstructFaceFlux_H
+#define reconstructFaceFlux_H
+
+#include "fvc.H"
+#include "volFields.H"
+#include "surfaceFields.H"
+
+// fvc::reconstruct of a face flux with each cell's tensor inverted alone,
 //
 //     U_c = [sum_f Sf Sf/|Sf|]^-1 . sum_f (Sf/|Sf|) phi_f
+//
+// for the face-flux body force of spheroidFoam (bodyForce faceFlux). Why
+// not fvc::reconstruct: on the O-grid tube of tutorials/capsuleDrag, v1912's
+// field inversion returned a velocity orders of magnitude too large in a
+// well-conditioned cell and the run diverged in its first step (v1912's
+// inv(tensorField) judges a mesh 2-D from its first cell's tensor); the
+// investigation is in tutorials/capsuleDrag/doc/notes.md. 2-D meshes keep
+// fvc::reconstruct (their tensor is singular by construction). Header only
+// (finiteVolume).
 
 inline Foam::tmp<Foam::volVectorField> reconstructFaceFlux
 (
@@ -105,3 +112,5 @@ inline Foam::tmp<Foam::volVectorField> reconstructFaceFlux
 
     return tU;
 }
+
+#endif
