@@ -131,7 +131,7 @@ int main(int argc, char *argv[])
             #include "updateBodyForce.H"
         }
 
-        const scalar cpuPU0 = immersedSpheroid::cpuSeconds();
+        const scalar cpuPU0 = couplingPhaseTimes::cpuSeconds();
 
         // --- Pressure-velocity PIMPLE corrector loop
         while (pimple.loop())
@@ -151,7 +151,7 @@ int main(int argc, char *argv[])
             }
         }
 
-        cpuPU += immersedSpheroid::cpuSeconds() - cpuPU0;
+        cpuPU += couplingPhaseTimes::cpuSeconds() - cpuPU0;
 
         {
             addProfiling(report, "spheroidFoam::report");

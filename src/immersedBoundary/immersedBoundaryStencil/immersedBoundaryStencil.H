@@ -67,13 +67,9 @@ Description
 
     Accuracy: normalisation keeps the zeroth moment (constants exact, the
     force conserved) on any mesh, but not the first: a linear field is
-    interpolated exactly on a uniform grid of cubes off walls (not by
-    cosine4), with an error of up to about 5 % of its range over the
-    support where the support crosses a wall, and, off walls, 4 % (peskin4,
-    cosine4) to 30 % (linear) on tetrahedra, 1.3 % (cosine4) to 14 %
-    (linear) on their polyhedral dual (tests/cases/immersedBoundary.sh).
-    h follows the cell containing the marker, so on a mesh of uneven cells
-    it jumps as the marker crosses faces.
+    exact on a uniform grid of cubes off walls (not by cosine4), not near
+    walls or on other cells (tests/cases/immersedBoundary.sh measures it;
+    doc/notes.md). h follows the cell containing the marker.
 
     Conventions:
     - Marker positions in metres; every processor holds all N markers (the
@@ -87,20 +83,12 @@ Description
       rebuilds the search structures.
 
     Search: the support cells come from an octree of the cell centres
-    (cellCentreBoxSearch). The containing cell is looked for first in the
-    cell of the last update and its neighbours, else among the cells whose
-    centre is within their radius of the marker; the test is that of
-    polyMesh::findCell (the cells' tet decomposition), done with the face
-    planes for convex cells with planar faces, where both agree. Markers
-    held by another processor cost one box search when they lie in this
-    processor's bounding box.
+    (cellCentreBoxSearch); the containing cell is looked for first around
+    the cell of the last update, with polyMesh::findCell's test.
 
     Cost: the stencils are stored in compressed-row form (offsets, cells,
     weights); update() allocates nothing once its lists have grown, and
     interpolate()/spread() into given lists allocate nothing in serial.
-    2000 markers on a 97k-cell hex mesh, one core (CPU time on a loaded
-    machine): update about 1.1 (linear) to 5.5 ms (cosine4), 4.4 ms with
-    peskin4; interpolate and spread 0.03 to 0.2 ms.
 
     Reference:
     \verbatim

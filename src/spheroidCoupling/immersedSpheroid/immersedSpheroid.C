@@ -26,7 +26,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "immersedSpheroid.H"
-#include "surfaceFields.H"
 #include "spheroidEntryChecks.H"
 #include "checkEntries.H"
 #include "spheroidContinuation.H"
@@ -38,7 +37,6 @@ License
 
 #include <chrono>
 #include <cmath>
-#include <ctime>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -88,7 +86,7 @@ void Foam::immersedSpheroid::readControls()
     rho_ = getInRange(transport, "rho", 0, 1e5, true, false, "kg/m^3");
 
     // nu [m2/s] of a Newtonian fluid: the frictional coupling's fluid-side
-    // bound (fluidDrag); other viscosity models use the inertial bound
+    // bound (immersedFluidResponse); other viscosity models use the inertial bound
     nu_ = 0;
     if (transport.get<word>("transportModel") == "Newtonian")
     {
@@ -132,35 +130,25 @@ void Foam::immersedSpheroid::createModel()
     const dictionary& dict = props_.dict();
     const dpd::UnitScaling& units = params_.units;
     const scalar L = units.length();
-    const word startName = runTime_.timeName();
 
     // The reference shell with its vertex centroid at the centre
     const vector c(dict.get<vector>("centre", keyType::LITERAL));
-    reference_ = props_.shell();
+    dpd::TriMesh reference = props_.shell();
     const dpd::Vec3 shift =
-        dpd::Vec3(c.x(), c.y(), c.z())/L - dpd::centroid(reference_.x);
-    reference_.x.colwise() += shift;
+        dpd::Vec3(c.x(), c.y(), c.z())/L - dpd::centroid(reference.x);
+    reference.x.colwise() += shift;
 
-    try
-    {
-        model_.reset
-        (
-            new dpd::SpheroidModel(params_, reference_, props_.options())
-        );
-    }
-    catch (const dpd::InputError& err)
-    {
-        spheroidFoam::coreInputError(dict, err, "Cannot build the DPD spheroid");
-    }
-
-    load_ = spheroidLoad::New(props_.loadDict());
-    load_->setUp(reference_.x, units);
-    // Not attached: the coupling's callback below adds the load itself
+    // The load not attached: the coupling's callback adds it itself
     // (before the coupling force, so that ibm passes it on to the fluid)
-    Info<< "Load: " << load_->description().c_str() << nl;
-
-    // After the input checks above: a bad entry is reported first
-    const bool restart = spheroidState::continues(runTime_, {"coupling"});
+    host_.reset
+    (
+        new spheroidHost
+        (
+            runTime_, props_, params_, reference, false, {"coupling"}
+        )
+    );
+    model_ = &host_->model();
+    load_ = &host_->load();
 
     const label nv = model_->numShell();
     Fc_.setZero(3, nv);
@@ -175,46 +163,10 @@ void Foam::immersedSpheroid::createModel()
             << " shell vertices, " << model_->numCore() << " core particles,"
             << " deltaT " << deltaT_ << " s = " << nSub_ << " DPD steps, seed "
             << label(props_.options().seed);
-        vtk_.reset(new spheroidVtkWriter(runTime_, reference_, restart));
-
-        data_.reset
-        (
-            new spheroidDataWriter
-            (
-                runTime_, props_.camera(), props_.numPoints(), *load_,
-                title.str(), fluxColumns()
-            )
-        );
-        momentumDat_.reset
-        (
-            new OFstream(outputFile("momentum.dat"))
-        );
-        momentumDat_->precision(17);
-        *momentumDat_
-            << "# momentum.dat: the particles' momentum balance over each fluid"
-            << " step [kg m/s], SI" << nl
-            << "# P(t) - P(t - deltaT) = Jfluid + Jext to round-off: Jfluid the"
-            << " impulse the fluid gave the particles (it received -Jfluid),"
-            << " Jext that of the walls and the load" << nl
-            << "# P counts the shell only where it carries momentum (not with"
-            << " ibm's massless markers)" << nl
-            << "# time Px Py Pz JfluidX JfluidY JfluidZ JextX JextY JextZ" << nl;
-
-        balanceDat_.reset
-        (
-            new OFstream(outputFile("balance.dat"))
-        );
-        balanceDat_->precision(17);
-        *balanceDat_
-            << "# balance.dat: after each fluid step, SI: the momentum of the"
-            << " fluid (rho sum U V) and of the particles [kg m/s], and the"
-            << " coupling's force on the fluid [N]" << nl
-            << "# time fluidPx fluidPy fluidPz particlesPx particlesPy"
-            << " particlesPz totalPx totalPy totalPz forceX forceY forceZ"
-            << nl;
+        host_->createWriters(title.str(), membraneFluxMeter::columns());
     }
 
-    if (!restart)
+    if (!host_->restart())
     {
         const vector v0
         (
@@ -232,48 +184,7 @@ void Foam::immersedSpheroid::createModel()
         return;
     }
 
-    continueFromState
-    (
-        runTime_, dict, props_.options().seed, params_.prestress,
-        deltaT_/nSub_, *model_, data_.get()
-    );
-}
-
-
-Foam::fileName Foam::immersedSpheroid::outputFile(const word& name) const
-{
-    return
-        runTime_.globalPath()/"postProcessing"/"spheroid"
-       /runTime_.timeName(runTime_.startTime().value())/name;
-}
-
-
-void Foam::immersedSpheroid::writeSetup
-(
-    const scalar Kf,
-    const scalar MfByDeltaT
-) const
-{
-    if (!Pstream::master())
-    {
-        return;
-    }
-    OFstream os(outputFile("setup.dat"));
-    os.precision(17);
-    os  << "# setup.dat: derived set-up values of the coupled run, SI"
-        << nl << "# name value unit" << nl
-        << "fluidStiffness " << Kf << " kg/s" << nl
-        << "fluidMassByDeltaT " << MfByDeltaT << " kg/s" << nl;
-    if (wall_.valid() && wall_->lubricated())
-    {
-        const scalarList s(wall_->filmSetup());
-        os  << "filmActsOnFluid " << label(wallFilmOnFluid()) << " -" << nl
-            << "filmViscosity " << s[0] << " Pa.s" << nl
-            << "filmMinGap " << s[1] << " m" << nl
-            << "filmMaxGap " << s[2] << " m" << nl
-            << "wallCellDistanceMin " << s[3] << " m" << nl
-            << "wallCellDistanceMax " << s[4] << " m" << nl;
-    }
+    host_->continueRun(deltaT_/nSub_);
 }
 
 
@@ -291,12 +202,6 @@ Foam::tmp<Foam::pointField> Foam::immersedSpheroid::shellPoints() const
 }
 
 
-Foam::spheroidState Foam::immersedSpheroid::currentState() const
-{
-    return captureState(runTime_, *model_, data_.get(), deltaT_/nSub_);
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
@@ -309,18 +214,12 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
     nSub_(1),
     params_(),
     viscosityRatio_(1),
-    reference_(),
+    host_(),
+    model_(nullptr),
+    load_(nullptr),
     active_(false),
-    lastStep_(0),
     Fext_(dpd::Vec3::Zero()),
-    lastFext_(dpd::Vec3::Zero()),
-    rowTime_(0),
-    rowSteps_(0),
-    cpuInterp_(0),
-    cpuDpd_(0),
-    cpuSpread_(0),
-    wallClock_(0),
-    nSteps_(0)
+    lastFext_(dpd::Vec3::Zero())
 {
     const dictionary& dict = props_.dict();
     if (!dict.found("centre", keyType::LITERAL))
@@ -336,10 +235,15 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
 
     const label nv = model_->numShell();
     const pointField X(shellPoints());
+    fluxMeter_.reset
+    (
+        new membraneFluxMeter(model_->positions().leftCols(nv), runTime_.value())
+    );
 
     // Walls first (the clearer message), then the mesh (the stencil refuses
     // markers outside it, naming them)
-    if (dict.found("wall", keyType::LITERAL))
+    const bool withWall = dict.found("wall", keyType::LITERAL);
+    if (withWall)
     {
         wall_.reset
         (
@@ -350,188 +254,20 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
             )
         );
         wall_->check(X);
-
-        if (Pstream::master())
-        {
-            wallDat_.reset
-            (
-                new OFstream(outputFile("wall.dat"))
-            );
-            wallDat_->precision(17);
-            *wallDat_
-                << "# wall.dat: after each fluid step, SI: the shell's"
-                << " nearest vertex-wall distance [m], the vertices in the"
-                << " contact range, the wall film's force on the fluid [N]"
-                << " and the vertices it acts under (0 without a film)" << nl
-                << "# time distance inRange filmForceX filmForceY filmForceZ"
-                << " filmVertices" << nl;
-        }
     }
+    files_.reset(new immersedSpheroidFiles(runTime_, withWall));
 
-    stencil_.reset(new immersedBoundaryStencil(mesh_, dict));
-    stencil_->update(X);
-
-    // Mean edge length of the shell [m] against the kernel width
-    {
-        const dpd::MeshTopology& topo = model_->topology();
-        scalar sum = 0;
-        for (const auto& e : topo.edges)
-        {
-            sum += mag(X[e.i] - X[e.j]);
-        }
-        const scalar ds = sum/max(label(topo.edges.size()), label(1));
-        Info<< "Shell: " << nv << " vertices, mean edge length " << ds
-            << " m; kernel " << stencil_->kernel().type() << ", width h from "
-            << gMin(stencil_->h()) << " to " << gMax(stencil_->h()) << " m"
-            << nl;
-        stencil_->checkSpacing(ds);
-    }
-
-    invA_ = inverseMomentumDiagonal();
-    const scalar Mf = fluidMass();
-    Info<< "Fluid mass dragged by a shell vertex (all moving together): "
-        << Mf << " kg; DPD shell vertex mass "
-        << params_.units.massToSI(params_.vertexMass)
-        << " kg, core particle mass " << params_.units.massToSI(params_.mass)
-        << " kg" << nl;
-
-    const scalar Kf = fluidDrag();
-    Info<< "Fluid-side stiffness of the coupling (force per velocity change"
-        << " in one fluid step, all vertices together): " << Kf << " kg/s"
-        << " (inertia alone, M_f/deltaT: " << Mf/deltaT_ << " kg/s)" << nl;
-    writeSetup(Kf, Mf/deltaT_);
-
-    spheroidCouplingContext ctx
-    {
-        params_, nv, deltaT_, Mf, Kf, props_.options().seed,
-        props_.options().lambda
-    };
-    coupling_ = spheroidCoupling::New(dict.subOrEmptyDict("coupling"), ctx);
-    Info<< "Coupling: " << coupling_->description().c_str() << nl;
-
-    // Restart: the coupling's state
-    const word startName = runTime_.timeName();
-    if (spheroidState::found(runTime_, startName))
-    {
-        IOdictionary cs
-        (
-            IOobject
-            (
-                "coupling", startName, spheroidState::dirName, runTime_,
-                IOobject::MUST_READ, IOobject::NO_WRITE, false
-            )
-        );
-        const List<vector> F(cs.get<List<vector>>("couplingForce"));
-        if (F.size() != nv)
-        {
-            FatalIOErrorInFunction(cs)
-                << F.size() << " coupling forces in " << cs.name() << ", "
-                << nv << " shell vertices expected" << exit(FatalIOError);
-        }
-        forAll(F, i)
-        {
-            Fc_.col(i) = dpd::Vec3(F[i].x(), F[i].y(), F[i].z());
-        }
-        // (a diagnostic of momentum.dat: zero in states that predate it)
-        const vector Fe(cs.lookupOrDefault<vector>("externalForce", Zero));
-        Fext_ = dpd::Vec3(Fe.x(), Fe.y(), Fe.z());
-        coupling_->readState(cs);
-    }
-    else
-    {
-        if (data_)
-        {
-            data_->setReference(model_->shell(), model_->topology());
-        }
-        writeAll();
-        spheroidState::markComplete(runTime_);
-    }
-
-    model_->setExternalForce
-    (
-        [this](const dpd::Points& x, const dpd::Points& v, double, dpd::Points& f)
-        {
-            if (!active_) return;
-            const label nv = model_->numShell();
-            const dpd::Vec3 before = f.leftCols(nv).rowwise().sum();
-            load_->addForce(x, nv, f);
-            if (wall_.valid())
-            {
-                const auto t0 = std::chrono::steady_clock::now();
-                wall_->addForces(x, v, nv, model_->stepCount(), f);
-                wallClock_ +=
-                    std::chrono::duration<double>
-                    (
-                        std::chrono::steady_clock::now() - t0
-                    ).count();
-            }
-            Fext_ = dpd::Vec3(f.leftCols(nv).rowwise().sum()) - before;
-            coupling_->force(x, v, model_->stepCount(), u_, f, Fc_);
-        }
-    );
+    createCoupling(X);
+    startCoupling();
+    attachCouplingForce();
 
     uSI_.setSize(nv, Zero);
     FfluidSI_.setSize(nv, Zero);
-    rowX_ = model_->positions().leftCols(nv);
-    rowTime_ = runTime_.value();
-    if (momentumDat_)
+    if (files_->active())
     {
-        const vector P = momentum();
-        *momentumDat_
-            << runTime_.value() << ' ' << P.x() << ' ' << P.y() << ' '
-            << P.z() << " 0 0 0 0 0 0" << nl;
+        files_->momentumStart(momentum());
     }
     Info<< endl;
-}
-
-
-void Foam::immersedSpheroid::checkStartTime(const Time& runTime)
-{
-    const fileName file
-    (
-        runTime.globalPath()/runTime.constant()/"spheroidProperties"
-    );
-    if (isFile(file) || isFile(file + ".gz"))
-    {
-        spheroidState::continues(runTime, {"coupling"});
-    }
-}
-
-
-Foam::autoPtr<Foam::immersedSpheroid> Foam::immersedSpheroid::New
-(
-    Time& runTime,
-    const fvMesh& mesh
-)
-{
-    // (the case's constant/, also for processor directories)
-    IOobject io
-    (
-        "spheroidProperties", runTime.constant(), runTime,
-        IOobject::MUST_READ, IOobject::NO_WRITE, false
-    );
-    if (!io.typeHeaderOk<IOdictionary>(true))
-    {
-        // A file that exists but is not a dictionary is a mistake, not a
-        // case without a spheroid (the undecomposed case's, in parallel)
-        const fileName file
-        (
-            runTime.globalPath()/runTime.constant()/"spheroidProperties"
-        );
-        if (isFile(file) || isFile(file + ".gz"))
-        {
-            FatalErrorInFunction
-                << "Cannot read " << file << " as an OpenFOAM dictionary:"
-                << " expected a FoamFile header with class dictionary and"
-                << " object spheroidProperties, then the entries. Fix the file"
-                << " (foamDictionary " << file << " shows the problem), or"
-                << " remove it to run the flow without a spheroid"
-                << exit(FatalError);
-        }
-        Info<< "No constant/spheroidProperties: no spheroid" << nl << endl;
-        return nullptr;
-    }
-    return autoPtr<immersedSpheroid>(new immersedSpheroid(runTime, mesh));
 }
 
 

@@ -28,53 +28,36 @@ Class
     Foam::immersedSpheroid
 
 Description
-    The DPD spheroid immersed in the fluid of spheroidFoam: it owns the
-    dpd::SpheroidModel (built from constant/spheroidProperties, as
-    dpdSpheroidFoam's), the immersed-boundary stencil of its shell vertices,
-    the run-time selected coupling (spheroidCoupling: noSlip, frictional
-    or ibm),
-    the optional wall contact (spheroidWallContact), and its outputs. The
-    solver uses it through a few calls:
+    The DPD spheroid immersed in the fluid of spheroidFoam: the
+    dpd::SpheroidModel built from constant/spheroidProperties (as
+    dpdSpheroidFoam's), advanced over each fluid step deltaT in
+    n_sub = ceil(deltaT/dt_stable) DPD sub-steps with u^n held at the shell
+    vertices; the impulse J_i the particles received from the fluid is
+    given back, fB += spread(-J_i/deltaT)/rho, so that the momentum of
+    fluid + particles is conserved exactly by the transfer. The coupling
+    force is the run-time selected spheroidCoupling (noSlip, frictional or
+    ibm), with the optional spheroidWallContact. SI outside, model units
+    inside (dpd::UnitScaling).
+
+    It owns, each in its own class: immersedBoundaryStencil,
+    immersedFluidResponse (the fluid's stiffness at the vertices),
+    immersedSpheroidFiles (the per-step data files), membraneFluxMeter
+    (the flux through the membrane) and couplingPhaseTimes (the profile).
 
     \verbatim
     autoPtr<immersedSpheroid> spheroid(immersedSpheroid::New(runTime, mesh));
-    ...
     ++runTime;
-    fB = uniform;
-    if (spheroid) spheroid->correct(U, fB);   // before the PIMPLE loop
-    ... PIMPLE loop ...
-    if (spheroid) spheroid->report(U);        // momentum balance line
+    spheroid->correct(U, fB);       // before the PIMPLE loop
+    spheroid->report(U);            // after it: the momentum balance
     runTime.write();
-    if (spheroid) spheroid->write();          // state, VTK, dat, cloud
+    spheroid->write();              // state, VTK, dat, cloud
     \endverbatim
 
-    correct(U, fB), once per fluid step deltaT:
-    -# the stencil of the shell vertices X_i(t^n) is updated and u^n is
-       interpolated to them (u held over the step: explicit coupling),
-       with the fluid's stiffness K_i at each vertex if the coupling uses
-       it (noSlip);
-    -# the model advances n_sub = ceil(deltaT/dt_stable) DPD sub-steps of
-       dt = deltaT/n_sub (or nSubSteps), the coupling force Fc_i acting on
-       the shell vertices in each force evaluation (with the walls');
-    -# the impulse the particles received from the fluid,
-       J_i = sum_k dt/2 (Fc_i^k + Fc_i^{k+1}) (the velocity-Verlet weights,
-       plus the velocity reset of ibm), is given back: fB += spread(-J_i/
-       deltaT)/rho, so that momentum of fluid + particles is conserved
-       exactly by the transfer (and by the fluid solver to its tolerance).
-
-    Units: SI outside (fB kinematic [m/s2], rho from transportProperties),
-    model units inside via the model's dpd::UnitScaling.
-
     Restart: \<time\>/spheroid/ holds the model state (spheroidState) and
-    the file \c coupling (the coupling force of the last evaluation and the
-    coupling's own state, e.g. noSlip's traction): a run started from a written time
-    continues the spheroid exactly; the fluid continues from its written
-    fields (exact with writeFormat binary).
-
-    Failures: a DPD instability (NaN, a spring past lmax) stops the run
-    after writing the state of the start of the failed fluid step (fluid
-    and spheroid) as a time directory; a leaked core at a write time stops
-    it without writing.
+    the file \c coupling (the last coupling force and the coupling's own
+    state): a run started from a written time continues the spheroid
+    exactly. A DPD instability stops the run after writing the start of the
+    failed fluid step (fluid and spheroid) as a time directory.
 
 Usage
     constant/spheroidProperties: the entries of spheroidProperties (the
@@ -111,29 +94,29 @@ Usage
     controlDict: deltaT is the fluid step, constant during the run.
 
 SourceFiles
-    immersedSpheroid.C          (construction)
-    immersedSpheroidCorrect.C   (the fluid step, momentum, timings)
-    immersedSpheroidIO.C        (outputs, restart files, indicator)
-    immersedSpheroidFluidResponse.C (the fluid's response at the vertices)
-    
+    immersedSpheroid.C          (controls, model, construction)
+    immersedSpheroidCoupling.C  (stencil, fluid response, coupling set-up)
+    immersedSpheroidNew.C       (selector)
+    immersedSpheroidCorrect.C   (the fluid step, momentum, report)
+    immersedSpheroidIO.C        (write times, restart file, cloud)
+
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef immersedSpheroid_H
 #define immersedSpheroid_H
 
-#include "spheroidProperties.H"
-#include "spheroidLoad.H"
-#include "spheroidState.H"
-#include "spheroidVtkWriter.H"
-#include "spheroidDataWriter.H"
+#include "spheroidHost.H"
 #include "immersedBoundaryStencil.H"
+#include "immersedFluidResponse.H"
 #include "spheroidCoupling.H"
 #include "spheroidWallContact.H"
+#include "immersedSpheroidFiles.H"
+#include "membraneFluxMeter.H"
+#include "couplingPhaseTimes.H"
 
 #include "fvMesh.H"
 #include "volFields.H"
-#include "OFstream.H"
 
 #include <memory>
 
@@ -172,33 +155,29 @@ class immersedSpheroid
         //- Inner/outer viscosity ratio (1: off)
         scalar viscosityRatio_;
 
-        //- The reference shell, placed at the centre (model units)
-        dpd::TriMesh reference_;
+        //- The model with its load, writers and restart (spheroidHost),
+        //  on the reference shell placed at the centre
+        std::unique_ptr<spheroidHost> host_;
 
-        //- Load, model
-        autoPtr<spheroidLoad> load_;
-        std::unique_ptr<dpd::SpheroidModel> model_;
+        //- The host's model and load
+        dpd::SpheroidModel* model_;
+        spheroidLoad* load_;
 
-        //- Stencil, coupling, walls
+        //- Stencil, the fluid's response at it, coupling, walls
         autoPtr<immersedBoundaryStencil> stencil_;
+        autoPtr<immersedFluidResponse> fluid_;
         autoPtr<spheroidCoupling> coupling_;
         autoPtr<spheroidWallContact> wall_;
 
-        //- Outputs (master only)
-        std::unique_ptr<spheroidVtkWriter> vtk_;
-        std::unique_ptr<spheroidDataWriter> data_;
-        std::unique_ptr<OFstream> momentumDat_;
-
-        //- Per fluid step (report): the momentum of fluid and particles;
-        //  with walls, the nearest wall distance and the film's force
-        std::unique_ptr<OFstream> balanceDat_, wallDat_;
+        //- Per-step data files, the membrane's flux between rows of
+        //  spheroid.dat, the phases' CPU time
+        std::unique_ptr<immersedSpheroidFiles> files_;
+        std::unique_ptr<membraneFluxMeter> fluxMeter_;
+        couplingPhaseTimes times_;
 
         //- Per shell vertex (model units): fluid velocity, coupling force
         //  of the last evaluation, impulse from the fluid over the step
         dpd::Points u_, Fc_, J_;
-
-        //- 1/a_c per cell [s] (inverseMomentumDiagonal)
-        scalarField invA_;
 
         //- In the sub-steps (the coupling acts)
         bool active_;
@@ -207,29 +186,13 @@ class immersedSpheroid
         //  [N], at the last step
         vectorField uSI_, FfluidSI_;
 
-        //- The state at the start of the step (for a failure)
-        dpd::Points lastX_, lastV_, lastF_, lastFc_;
-        std::uint64_t lastStep_;
+        //- The coupling force at the start of the step (for a failure;
+        //  the host keeps the particles')
+        dpd::Points lastFc_;
 
         //- Force of the walls and the load on the shell at the last
         //  evaluation [model], and at the start of the step
         dpd::Vec3 Fext_, lastFext_;
-
-        //- Since the last row of spheroid.dat (membraneFluxes): the shell
-        //  vertices [model] and the time [s] then, the sum of u^n at the
-        //  vertices over the steps [m/s], its first term and the count
-        dpd::Points rowX_;
-        scalar rowTime_;
-        vectorField rowUSum_, rowU0_;
-        label rowSteps_;
-
-        //- CPU time [s]: interpolation (+ stencil), DPD sub-steps, spreading
-        scalar cpuInterp_, cpuDpd_, cpuSpread_;
-
-        //- Steady-clock time [s] of the wall contact in the DPD sub-steps
-        //  (a part of the model's external phase, dpd::StepTimes)
-        scalar wallClock_;
-        label nSteps_;
 
 
     // Private Member Functions
@@ -240,45 +203,21 @@ class immersedSpheroid
         //- Build the model: fresh or from the state at the start time
         void createModel();
 
+        //- Build the stencil and the fluid's response; the coupling
+        void createCoupling(const pointField& X);
+
+        //- Read the coupling's restart file, or write the start time
+        void startCoupling();
+
+        //- The model's external force: the load, the walls, the coupling
+        void attachCouplingForce();
+
         //- Shell vertex positions [m]
         tmp<pointField> shellPoints() const;
 
-        //- postProcessing/spheroid/<start time>/name (the master writes)
-        fileName outputFile(const word& name) const;
-
-        //- postProcessing/spheroid/<start>/setup.dat: the fluid-side
-        //  stiffness Kf and M_f/deltaT [kg/s], the wall film's set-up
-        void writeSetup(const scalar Kf, const scalar MfByDeltaT) const;
-
-        //- Response at each vertex when all vertices push with a unit
-        //  force and each cell answers a force density with perCell (b),
-        //  or with 1 (b1)
-        void collectiveResponse
-        (
-            const scalarField& perCell,
-            scalarField& b1,
-            scalarField& b
-        ) const;
-
-        //- The fluid mass a vertex drags, smallest over the vertices [kg]
-        scalar fluidMass() const;
-
-        //- 1/a_c, a_c the momentum matrix's diagonal per volume [s]
-        tmp<scalarField> inverseMomentumDiagonal() const;
-
-        //- At each vertex: the force per unit velocity change over one
-        //  fluid step K_i [kg/s] (inertia and viscosity) and the fluid mass
-        //  dragged M_i [kg] (inertia alone), all vertices pushing together
-        void vertexFluidResponse(scalarField& K, scalarField& M) const;
-
-        //- The smallest K_i [kg/s]
-        scalar fluidDrag() const;
-
-        //- The state now
-        spheroidState currentState() const;
-
-        //- The descriptions of the flux columns of spheroid.dat
-        static List<string> fluxColumns();
+        //- Stop on a failed fluid step, after writing the start of the step
+        //  (fluid and spheroid)
+        void failStep(const dpd::InstabilityError& err);
 
         //- The fluid's flux through the membrane since the last row
         //  [m^3/s]: the fluid passing through it and the net rate dV/dt
@@ -327,13 +266,6 @@ public:
 
     //- Destructor
     ~immersedSpheroid();
-
-
-    // Static Member Functions
-
-        //- CPU time of this process [s], ns resolution (cpuTime ticks at
-        //  10 ms, too coarse for the phases of one step)
-        static scalar cpuSeconds();
 
 
     // Member Functions

@@ -27,17 +27,31 @@ License
 
 #include "immersedSpheroid.H"
 
-#include <ctime>
-#include "OFstream.H"
-#include "Tuple2.H"
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-// * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
-
-Foam::scalar Foam::immersedSpheroid::cpuSeconds()
+void Foam::immersedSpheroid::failStep(const dpd::InstabilityError& err)
 {
-    timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return ts.tv_sec + 1e-9*ts.tv_nsec;
+    active_ = false;
+    const word failedAt = runTime_.timeName();
+
+    // The start of this fluid step: U, p, phi are still those of t^n
+    host_->restoreStep();
+    Fc_ = lastFc_;
+    Fext_ = lastFext_;
+    runTime_.setTime(runTime_.value() - deltaT_, runTime_.timeIndex() - 1);
+    writeAll();
+    runTime_.writeNow();
+    spheroidState::markComplete(runTime_);
+
+    FatalErrorInFunction
+        << "The DPD spheroid became unstable in the fluid step to t = "
+        << failedAt << " s:" << nl << "    " << err.what() << nl
+        << "The last good state (fluid and spheroid), t = "
+        << runTime_.timeName() << " s, is written to "
+        << runTime_.path()/runTime_.timeName() << nl
+        << "Reduce deltaT, the coupling's zeta or the load; the run can"
+        << " continue from there (startFrom latestTime)"
+        << exit(FatalError);
 }
 
 
@@ -60,13 +74,7 @@ void Foam::immersedSpheroid::correct
 
     const dpd::UnitScaling& units = params_.units;
     const label nv = model_->numShell();
-    scalar t0 = cpuSeconds();
-    const auto lap = [&t0]()
-    {
-        const scalar t = cpuSeconds(), dt = t - t0;
-        t0 = t;
-        return dt;
-    };
+    times_.startStep();
 
     // 0. A shell that moves more than a kernel width h per fluid step
     //    outruns its stencil (and may leave the mesh): named here, with
@@ -100,30 +108,19 @@ void Foam::immersedSpheroid::correct
     {
         u_.col(i) = dpd::Vec3(uSI_[i].x(), uSI_[i].y(), uSI_[i].z())/vUnit;
     }
-    if (rowSteps_++ == 0)
-    {
-        rowU0_ = uSI_;
-        rowUSum_ = uSI_;
-    }
-    else
-    {
-        rowUSum_ += uSI_;
-    }
+    fluxMeter_->addStep(uSI_);
     if (coupling_->usesFluidResponse())
     {
         scalarField K, M;
-        vertexFluidResponse(K, M);
+        fluid_->vertexResponse(nv, K, M);
         coupling_->setFluidResponse(K, M);
     }
-    cpuInterp_ += lap();
+    times_.interpolation += times_.lap();
 
     // 2. The DPD sub-steps, u held
-    lastX_ = model_->positions();
-    lastV_ = model_->velocities();
-    lastF_ = model_->forces();
+    host_->saveStep();
     lastFc_ = Fc_;
     lastFext_ = Fext_;
-    lastStep_ = model_->stepCount();
 
     const scalar dt = params_.timeStep;
     J_.setZero();
@@ -147,29 +144,9 @@ void Foam::immersedSpheroid::correct
     }
     catch (const dpd::InstabilityError& err)
     {
-        active_ = false;
-        const word failedAt = runTime_.timeName();
-
-        // The start of this fluid step: U, p, phi are still those of t^n
-        model_->setState(lastX_, lastV_, lastF_, lastStep_);
-        Fc_ = lastFc_;
-        Fext_ = lastFext_;
-        runTime_.setTime(runTime_.value() - deltaT_, runTime_.timeIndex() - 1);
-        writeAll();
-        runTime_.writeNow();
-        spheroidState::markComplete(runTime_);
-
-        FatalErrorInFunction
-            << "The DPD spheroid became unstable in the fluid step to t = "
-            << failedAt << " s:" << nl << "    " << err.what() << nl
-            << "The last good state (fluid and spheroid), t = "
-            << runTime_.timeName() << " s, is written to "
-            << runTime_.path()/runTime_.timeName() << nl
-            << "Reduce deltaT, the coupling's zeta or the load; the run can"
-            << " continue from there (startFrom latestTime)"
-            << exit(FatalError);
+        failStep(err);
     }
-    cpuDpd_ += lap();
+    times_.dpdSubSteps += times_.lap();
 
     // 3. The reaction to the fluid: -J/deltaT [N], as f/rho
     const scalar impulseUnit = units.force()*units.time();
@@ -180,20 +157,19 @@ void Foam::immersedSpheroid::correct
         Fk[i] = FfluidSI_[i]/rho_;
     }
     stencil_->spread(Fk, fB);
-    cpuSpread_ += lap();
+    times_.spreading += times_.lap();
 
-    if (momentumDat_)
+    if (files_->active())
     {
         const scalar unit = units.force()*units.time();
-        const vector P1 = momentum();
-        const vector Jf = -deltaT_*sum(FfluidSI_);
-        *momentumDat_
-            << runTime_.value() << ' ' << P1.x() << ' ' << P1.y() << ' '
-            << P1.z() << ' ' << Jf.x() << ' ' << Jf.y() << ' ' << Jf.z()
-            << ' ' << unit*Jext.x() << ' ' << unit*Jext.y() << ' '
-            << unit*Jext.z() << nl;
+        files_->momentumRow
+        (
+            momentum(),
+            -deltaT_*sum(FfluidSI_),
+            unit*vector(Jext.x(), Jext.y(), Jext.z())
+        );
     }
-    ++nSteps_;
+    ++times_.nSteps;
 }
 
 
@@ -280,16 +256,7 @@ void Foam::immersedSpheroid::report(const volVectorField& U) const
     Info<< "Spheroid: momentum fluid " << Pf << " particles " << Pp
         << " total " << Pf + Pp << " [kg m/s]; force on the fluid "
         << Ff << " N" << endl;
-    if (balanceDat_)
-    {
-        const vector P = Pf + Pp;
-        *balanceDat_
-            << runTime_.value()
-            << ' ' << Pf.x() << ' ' << Pf.y() << ' ' << Pf.z()
-            << ' ' << Pp.x() << ' ' << Pp.y() << ' ' << Pp.z()
-            << ' ' << P.x() << ' ' << P.y() << ' ' << P.z()
-            << ' ' << Ff.x() << ' ' << Ff.y() << ' ' << Ff.z() << endl;
-    }
+    files_->balanceRow(Pf, Pp, Ff);
 
     if (wall_.valid())
     {
@@ -318,67 +285,18 @@ void Foam::immersedSpheroid::report(const volVectorField& U) const
             Info<< "Spheroid: wall film force " << F << " N on " << nFilm
                 << " vertices" << endl;
         }
-        if (wallDat_)
-        {
-            *wallDat_
-                << runTime_.value() << ' ' << dMin << ' ' << n
-                << ' ' << F.x() << ' ' << F.y() << ' ' << F.z()
-                << ' ' << nFilm << endl;
-        }
+        files_->wallRow(dMin, n, F, nFilm);
     }
 }
 
 
 void Foam::immersedSpheroid::summary(const scalar cpuPU) const
 {
-    const scalar n = max(nSteps_, label(1));
-    const scalar total = cpuPU + cpuInterp_ + cpuDpd_ + cpuSpread_;
-    const scalar share = 100/max(total, VSMALL);
-
-    // The DPD phases (shares of their summed clock time, applied to the
-    // sub-steps' CPU time)
-    const dpd::StepTimes& st = model_->stepTimes();
-    const scalar dpdClock =
-        st.shell + st.corePairs + st.bounceBack + st.external + st.integrator;
-    const scalar dpdScale = cpuDpd_/max(dpdClock, VSMALL);
-    const List<Tuple2<word, scalar>> phases
-    ({
-        {"pressureVelocity", cpuPU},
-        {"interpolation", cpuInterp_},
-        {"spreading", cpuSpread_},
-        {"dpdSubSteps", cpuDpd_},
-        {"dpdShell", dpdScale*st.shell},
-        {"dpdCorePairsAndContainment", dpdScale*st.corePairs},
-        {"dpdBounceBack", dpdScale*st.bounceBack},
-        {"dpdWallContact", dpdScale*wallClock_},
-        {"dpdLoadAndCoupling", dpdScale*(st.external - wallClock_)},
-        {"dpdIntegrator", dpdScale*st.integrator}
-    });
-
-    Info<< nl << "spheroidFoam CPU time per fluid step (" << nSteps_
-        << " steps, " << nSub_ << " DPD sub-steps each, " << model_->numShell()
-        << " shell vertices + " << model_->numCore() << " core):" << nl;
-    for (const auto& p : phases)
-    {
-        Info<< "    " << p.first() << ": " << p.second()/n << " s ("
-            << share*p.second() << " %)" << nl;
-    }
-    Info<< "    coupling + DPD share: "
-        << share*(cpuInterp_ + cpuSpread_ + cpuDpd_) << " %" << nl << endl;
-
-    if (Pstream::master())
-    {
-        OFstream os(outputFile("profile.dat"));
-        os  << "# profile.dat: CPU time of the master per fluid step, by"
-            << " phase (" << nSteps_ << " steps, " << nSub_ << " DPD"
-            << " sub-steps each); the dpd* rows after dpdSubSteps split it"
-            << nl << "# phase secondsPerStep percentOfStep" << nl;
-        for (const auto& p : phases)
-        {
-            os  << p.first() << ' ' << p.second()/n << ' '
-                << share*p.second() << nl;
-        }
-    }
+    times_.summary
+    (
+        cpuPU, *model_, nSub_,
+        immersedSpheroidFiles::path(runTime_, "profile.dat")
+    );
 }
 
 

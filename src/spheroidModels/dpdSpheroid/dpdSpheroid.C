@@ -93,67 +93,36 @@ void Foam::dpdSpheroid::createModel()
 {
     const word startName = runTime_.timeName();
 
-    try
-    {
-        model_.reset
+    host_.reset
+    (
+        new spheroidHost
         (
-            new dpd::SpheroidModel(params_, props_.shell(), props_.options())
-        );
-    }
-    catch (const dpd::InputError& err)
-    {
-        spheroidFoam::coreInputError
-        (
-            props_.dict(), err, "Cannot build the DPD spheroid"
-        );
-    }
-
-    load_ = spheroidLoad::New(props_.loadDict());
-    load_->setUp(props_.shell().x, params_.units);
-    load_->attach(*model_);
-    Info<< "Load: " << load_->description().c_str() << nl;
-
-    // After the input checks above: a bad entry is reported first
-    const bool restart = spheroidState::continues(runTime_);
+            runTime_, props_, params_, props_.shell(), true, wordList()
+        )
+    );
+    const dpd::SpheroidModel& model = host_->model();
 
     OStringStream title;
     title
-        << "case " << runTime_.caseName() << ": " << model_->numShell()
-        << " shell vertices, " << model_->numCore() << " core particles,"
+        << "case " << runTime_.caseName() << ": " << model.numShell()
+        << " shell vertices, " << model.numCore() << " core particles,"
         << " deltaT " << runTime_.deltaTValue() << " s, seed "
         << label(props_.options().seed);
 
-    vtk_.reset(new spheroidVtkWriter(runTime_, props_.shell(), restart));
-    data_.reset
-    (
-        new spheroidDataWriter
-        (
-            runTime_, props_.camera(), props_.numPoints(), *load_, title.str()
-        )
-    );
+    host_->createWriters(title.str());
 
-    if (!restart)
+    if (!host_->restart())
     {
         Info<< "Initial state: random core, Maxwell-Boltzmann velocities"
             << " (seed " << label(props_.options().seed) << "), written at t = "
             << startName << nl;
-        data_->setReference(model_->shell(), model_->topology());
+        host_->setReference();
         writeAll();
         spheroidState::markComplete(runTime_);
         return;
     }
 
-    continueFromState
-    (
-        runTime_, props_.dict(), props_.options().seed, params_.prestress,
-        runTime_.deltaTValue(), *model_, data_.get()
-    );
-}
-
-
-Foam::spheroidState Foam::dpdSpheroid::currentState() const
-{
-    return captureState(runTime_, *model_, data_.get(), runTime_.deltaTValue());
+    host_->continueRun(runTime_.deltaTValue());
 }
 
 
@@ -164,11 +133,7 @@ Foam::dpdSpheroid::dpdSpheroid(Time& runTime)
     runTime_(runTime),
     props_(runTime),
     params_(),
-    load_(),
-    model_(),
-    vtk_(),
-    data_(),
-    lastStep_(0),
+    host_(),
     lastTime_(0),
     lastTimeIndex_(0),
     outputSteps_(0),
@@ -197,7 +162,7 @@ Foam::dpdSpheroid::dpdSpheroid(Time& runTime)
             << " s) and at the write times" << nl;
     }
 
-    stepStart_ = stepLastReport_ = model_->stepCount();
+    stepStart_ = stepLastReport_ = host_->model().stepCount();
     wallStart_ = wallLastReport_ = clock::now();
     Info<< endl;
 }
@@ -213,16 +178,13 @@ void Foam::dpdSpheroid::advance()
 {
     // The state before the step, for a failure (a copy of 3 x 3N doubles,
     // ~1 % of a step)
-    lastX_ = model_->positions();
-    lastV_ = model_->velocities();
-    lastF_ = model_->forces();
-    lastStep_ = model_->stepCount();
+    host_->saveStep();
     lastTime_ = runTime_.value() - runTime_.deltaTValue();
     lastTimeIndex_ = runTime_.timeIndex() - 1;
 
     try
     {
-        model_->step();
+        host_->model().step();
     }
     catch (const dpd::InstabilityError& err)
     {
@@ -231,10 +193,11 @@ void Foam::dpdSpheroid::advance()
 
         FatalErrorInFunction
             << "The DPD spheroid became unstable in the step to t = "
-            << failedAt << " s (step " << label(lastStep_ + 1) << "):" << nl
+            << failedAt << " s (step " << label(host_->savedStepCount() + 1)
+            << "):" << nl
             << "    " << err.what() << nl
             << "The last good state, t = " << lastGood << " s (step "
-            << label(lastStep_) << "), is written to "
+            << label(host_->savedStepCount()) << "), is written to "
             << runTime_.path()/lastGood/spheroidState::dirName << nl
             << "Reduce deltaT or the load, or check the parameters; the run"
             << " can continue from that state (startFrom latestTime)"

@@ -80,11 +80,7 @@ SourceFiles
 #ifndef dpdSpheroid_H
 #define dpdSpheroid_H
 
-#include "spheroidProperties.H"
-#include "spheroidLoad.H"
-#include "spheroidState.H"
-#include "spheroidVtkWriter.H"
-#include "spheroidDataWriter.H"
+#include "spheroidHost.H"
 
 #include "Time.H"
 #include "autoPtr.H"
@@ -119,19 +115,10 @@ class dpdSpheroid
         //- Model parameters (model units), time step = deltaT
         dpd::ModelParameters params_;
 
-        //- The load
-        autoPtr<spheroidLoad> load_;
+        //- The model with its load, writers and restart (spheroidHost)
+        std::unique_ptr<spheroidHost> host_;
 
-        //- The DPD model
-        std::unique_ptr<dpd::SpheroidModel> model_;
-
-        //- Outputs
-        std::unique_ptr<spheroidVtkWriter> vtk_;
-        std::unique_ptr<spheroidDataWriter> data_;
-
-        //- The state before the current step (for a failure)
-        dpd::Points lastX_, lastV_, lastF_;
-        std::uint64_t lastStep_;
+        //- The time before the current step (for a failure)
         scalar lastTime_;
         label lastTimeIndex_;
 
@@ -152,9 +139,6 @@ class dpdSpheroid
 
         //- Build the model: fresh (written at the start time) or restarted
         void createModel();
-
-        //- The state of the model now, with the reference outline
-        spheroidState currentState() const;
 
         //- Write the state and the outputs at the current time
         void writeAll();
@@ -186,7 +170,7 @@ public:
         //- The model
         const dpd::SpheroidModel& model() const
         {
-            return *model_;
+            return host_->model();
         }
 
         //- Advance the model by one DPD step (the time step of runTime)

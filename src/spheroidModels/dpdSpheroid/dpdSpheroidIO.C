@@ -64,9 +64,8 @@ std::string wallTime(const double seconds)
 
 void Foam::dpdSpheroid::writeAll()
 {
-    currentState().write(runTime_, params_.units);
-    vtk_->write(runTime_, *model_, *load_);
-    data_->write(runTime_, *model_, *load_);
+    host_->writeState(runTime_.deltaTValue());
+    host_->writeOutputs();
 }
 
 
@@ -75,13 +74,8 @@ Foam::word Foam::dpdSpheroid::writeLastGood()
     // regIOobject writes to the current time: step the clock back
     runTime_.setTime(lastTime_, lastTimeIndex_);
 
-    spheroidState s = currentState();
-    s.x = lastX_;
-    s.v = lastV_;
-    s.f = lastF_;
-    s.step = lastStep_;
-    s.time = lastTime_;
-    s.write(runTime_, params_.units);
+    host_->savedState(lastTime_, runTime_.deltaTValue())
+        .write(runTime_, params_.units);
 
     // uniform/time with the exact time value, for startFrom latestTime
     runTime_.writeNow();
@@ -98,14 +92,14 @@ void Foam::dpdSpheroid::write()
     if (!runTime_.writeTime())
     {
         // The step count runs from t = 0: a restart keeps the rhythm
-        if (outputSteps_ > 0 && model_->stepCount() % outputSteps_ == 0)
+        if (outputSteps_ > 0 && model().stepCount() % outputSteps_ == 0)
         {
-            data_->write(runTime_, *model_, *load_);
+            host_->writeRow();
         }
         return;
     }
 
-    checkWritableState(runTime_, *model_);
+    host_->checkWritable();
     writeAll();
 
     // After runTime.write() (the solver's order): the time's last file
@@ -126,7 +120,7 @@ void Foam::dpdSpheroid::report()
         return;
     }
 
-    const std::uint64_t step = model_->stepCount();
+    const std::uint64_t step = model().stepCount();
     const double total = std::chrono::duration<double>(now - wallStart_).count();
     const double rateNow = sinceLast > 0 ? (step - stepLastReport_)/sinceLast : 0;
     const double rateMean = total > 0 ? (step - stepStart_)/total : 0;
@@ -154,12 +148,12 @@ void Foam::dpdSpheroid::summary() const
 {
     const double total =
         std::chrono::duration<double>(clock::now() - wallStart_).count();
-    const std::uint64_t steps = model_->stepCount() - stepStart_;
+    const std::uint64_t steps = model().stepCount() - stepStart_;
 
     Info<< "dpdSpheroid: " << label(steps) << " DPD steps in "
         << wallTime(total).c_str() << " of wall-clock time ("
         << label(std::lround(total > 0 ? steps/total : 0)) << " steps/s, "
-        << model_->numShell() << " shell vertices + " << model_->numCore()
+        << model().numShell() << " shell vertices + " << model().numCore()
         << " core particles)" << endl;
 }
 

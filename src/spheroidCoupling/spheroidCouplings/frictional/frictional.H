@@ -43,52 +43,18 @@ Description
     theorem at the spheroid's temperature T. Core particles are not coupled
     (they interact with the shell only).
 
-    Why the default: the DPD particles keep their mass and dynamics (the
-    issue asks for it: the shell's inertia, its membrane viscosity and its
-    thermal fluctuations stay those of the DPD model), the momentum balance
-    is local and exact, and zeta -> infinity is classic IBM (type ibm), so
-    one parameter spans "porous, inertial" to "no-slip, massless". The
-    price is a slip velocity F_membrane/zeta and two explicit stability
-    limits, checked at start-up:
-    - particle side: relaxation time tau = m/zeta >= 2 dt_dpd (FatalIOError
-      below; the default keeps 10 dt_dpd);
-    - fluid side (u is held over the fluid step): zeta/K_f < 1, K_f the
-      force per unit change of the fluid velocity at the vertices in one
-      pass of the momentum equation when all vertices push together
-      (immersedSpheroid::fluidDrag): M_f/deltaT where inertia dominates
-      (M_f the fluid mass a vertex drags), ~ M_f nu/h^2, far larger, in
-      Stokes flow, where the viscous term of the momentum matrix holds the
-      velocity; a Warning above 1. K_f is a guide, not a proof: the
-      pressure correctors spread the response further. Measured, PISO
-      without momentum predictor, 4 correctors, deltaT = 2 ms:
-      spheroidConstriction -test mesh (h = 48 um), zeta = 3e-8 kg/s
-      (zeta deltaT/M_f = 4.3, zeta/K_f = 0.44) stable through the whole
-      passage, 1e-7 (zeta/K_f = 1.5) unstable in 25 steps.
-
-    Default zeta = min(m/(10 dt_dpd), 0.5 M_f/deltaT): the inertial
-    bound, stable whatever the solver settings, but in Stokes flow (nu
-    deltaT/h^2 >> 1) it is far below K_f and the membrane lets the fluid
-    through at F/(N zeta): set zeta there (spheroidConstriction does). It
-    is saved in the state, so a restart uses the same value. The default
-    depends on the mesh: a mesh study sets zeta itself.
-    implicitFluidDrag true removes the fluid-side limit: the fluid takes the
-    drag zeta (v_i - u(X_i)) at u^{n+1}, not u^n, as the cell term
-    beta (U^{n+1} - U^n) beside the spread impulse, beta = sum_i zeta
-    delta_h(x - X_i)/rho (immersedSpheroid::dragCoefficient; the
-    penalisation of Brinkman-type immersed boundaries, e.g. Angot, Bruneau
-    & Fabrie 1999, here of the membrane's kernel band only). The particles
-    still see u^n, so momentum is exchanged exactly only in a steady flow:
-    the pair differs by beta (U^{n+1} - U^n) per volume, the fluid's change
-    over one step. Summed over the steps that telescopes to at most
-    N zeta deltaT |Delta u| (Delta u the fluid velocity's change at the
-    vertices over the run), but N zeta deltaT is a large mass once zeta
-    deltaT > M_f: measured in tests/cases/spheroidFoamUniformFlow (zeta =
-    2.4 K_f) the total momentum, conserved to round-off by the explicit
-    form, grows 1.8 % in the first step, while the capsule takes up its
-    1.9 %, and ends 1.2 % up. In a slowly changing Stokes flow it acts as
-    an added inertia N zeta deltaT of the membrane's fluid, first order in
-    deltaT. Only the particle-side limit remains: zeta up to m/(2 dt_dpd),
-    a nearly impermeable membrane (slip F/(N zeta)).
+    Stability, checked at start-up: on the particle side the relaxation
+    time m/zeta >= 2 dt_dpd (a FatalIOError below); on the fluid side, with
+    u held over the step, zeta/K_f < 1 (a Warning above; K_f from
+    immersedFluidResponse::stiffness). Default zeta = min(m/(10 dt_dpd),
+    0.5 M_f/deltaT), saved in the state. The membrane lets the fluid
+    through at F/(N zeta). implicitFluidDrag true gives the fluid the drag
+    at u^{n+1}, as the cell term beta (U^{n+1} - U^n) with beta = sum_i
+    zeta delta_h(x - X_i)/rho (a Brinkman-type penalisation, Angot, Bruneau
+    & Fabrie 1999, on the membrane's band): no fluid-side limit, but
+    momentum is then exchanged exactly only in a steady flow (an added
+    inertia N zeta deltaT, first order in deltaT). The reasoning and the
+    measured limits: doc/notes.md, "The frictional coupling".
 
     Reference:
     \verbatim

@@ -227,7 +227,7 @@ public:
 
         //- Before beginStep: at each vertex the fluid-side stiffness K_i
         //  [kg/s] and the fluid mass dragged M_i [kg]
-        //  (immersedSpheroid::vertexFluidResponse)
+        //  (immersedFluidResponse::vertexResponse)
         virtual void setFluidResponse
         (
             const scalarField& K,
