@@ -57,8 +57,8 @@
 // a sphere's energy (kb = 2 sqrt3 kc) would triple the rigidity.
 // membraneBendingRigidityTest.cpp measures kappa with this kernel on
 // cylinders of both lattice orientations (sqrt3 kb / 2 to 1e-3 at R = 22
-// edges) and the sphere energy (4 pi kb / sqrt3 within 3 % on the shell
-// meshes).
+// edges) and the sphere energy (4 pi kb / sqrt3 to the test's 5 % on the
+// shell meshes).
 #ifndef DPDCORE_BENDINGFORCE_H
 #define DPDCORE_BENDINGFORCE_H
 

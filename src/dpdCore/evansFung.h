@@ -3,9 +3,10 @@
 // Caswell & Karniadakis 2010, Biophys. J. 98:2215):
 //     z = +- D0 sqrt(1 - 4 r) (a0 + a1 r + a2 r^2),   r = (x^2 + y^2) / D0^2,
 // D0 = 7.82 um, a0 = 0.0518, a1 = 2.0026, a2 = -4.491. The exact surface has
-// area 134.09 um^2 and volume 94.10 um^3 (the usual "135 um^2, 94 um^3"); a
-// 1940-vertex mesh 133.77 and 93.69 (geometryTest.cpp). The variant with D0/2
-// in front of sqrt(1 - 4r) has half that volume: it is not the Evans-Fung cell.
+// area 134.09 um^2 and volume 94.10 um^3 (the usual "135 um^2, 94 um^3");
+// geometryTest.cpp prints and checks those of the mesh. The variant with
+// D0/2 in front of sqrt(1 - 4r) has half that volume: it is not the
+// Evans-Fung cell.
 //
 // Mesh: the unit sphere u is mapped onto the surface by
 //     X(u) = (D0/2 u_x, D0/2 u_y, D0 u_z (a0 + a1 r + a2 r^2)),

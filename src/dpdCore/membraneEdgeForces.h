@@ -17,8 +17,7 @@
 //     the forces and energies summed lane 0 first, so the two give bitwise
 //     the same numbers (membraneLanesTest.cpp), and the same as before the
 //     lanes (the trajectory of bench/spheroidBench's shell did not change
-//     in any bit). Measured (bench/README.md): 480 -> 325 instructions per
-//     edge.
+//     in any bit). Instruction counts per edge: bench/README.md.
 // The hinges are stored oriented so that their edge runs from v1 = i to
 // v2 = j (a dihedral (v0, v1, v2, v3) and its relabelling (v3, v2, v1, v0)
 // have the same triangles and the same angle theta), so e = d exactly.

@@ -22,9 +22,8 @@
 // The geometry pass also sums the enclosed volume (measure(): one pass over
 // the triangles instead of two), and the passes over triangles run two
 // triangles at a time in SSE2 lanes (simdPack.h), bitwise the same numbers.
-// Measured by callgrind (1940 vertices, bench/README.md): per step about
-// 1.9 M instructions in the fused edge pass, 0.56 M in the triangle passes
-// (geometry + volume, area + volume forces).
+// Instruction counts of the fused edge pass and of the triangle passes
+// (geometry + volume, area + volume forces), by callgrind: bench/README.md.
 #ifndef DPDCORE_MEMBRANEFORCES_H
 #define DPDCORE_MEMBRANEFORCES_H
 

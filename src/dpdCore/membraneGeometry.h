@@ -2,11 +2,10 @@
 // arithmetic, and the per-triangle geometry pass (normals, areas) that the
 // bending (eq. 12), area (eq. 13) and volume (eq. 14) terms all read.
 //
-// Why not Eigen::Vector3d inside the hot loops: with Eigen 3.4 and GCC 12
-// (-O3, SSE), the code Eigen generates for 3-vectors (cross and dot
-// products, scatter into 3 x N columns) measured 2-2.5 times slower than
-// this scalar code in the bending kernel on a 1962-vertex shell (with
-// EIGEN_DONT_VECTORIZE the two were equal). Positions and forces stay
+// Why not Eigen::Vector3d inside the hot loops: the code Eigen generates
+// for 3-vectors (cross and dot products, scatter into 3 x N columns) was
+// slower than this scalar code in the bending kernel (doc/notes.md,
+// "Figures moved from code comments"). Positions and forces stay
 // dpd::Points (3 x N, column-major); the kernels read and write their
 // columns through the raw data pointer.
 #ifndef DPDCORE_MEMBRANEGEOMETRY_H

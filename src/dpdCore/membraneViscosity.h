@@ -34,8 +34,8 @@
 //     the same first two moments as nine independent unit-variance dW
 //     entries, which is all the fluctuation-dissipation balance needs (as
 //     Groot & Warren 1997 allow uniform noise for DPD); hashing is the cost
-//     of this loop. (Before 2026-12-14 the nine entries of dW were drawn,
-//     from five hashes: another random stream, the same statistics.)
+//     of this loop. (Earlier versions drew the nine entries of dW from five
+//     hashes: another random stream, the same statistics; bench/README.md.)
 //     gaussianNoise = true draws the nine entries of dW as Gaussians.
 //
 //     No potential energy: addMembraneViscosity returns 0 so that it can be

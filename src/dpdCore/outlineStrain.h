@@ -34,7 +34,8 @@
 // ray that misses the outline (centroid outside it) -> InputError.
 //
 // Cost: O(N M) for M polygon vertices (10 rays x all edges), no allocation
-// beyond the returned vectors; microseconds for M ~ 1000.
+// beyond the returned vectors. Timing: bench/setUpBench (with the
+// silhouette).
 #ifndef DPDCORE_OUTLINESTRAIN_H
 #define DPDCORE_OUTLINESTRAIN_H
 

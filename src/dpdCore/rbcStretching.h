@@ -59,8 +59,9 @@ struct RbcStretchingOptions {
   Vec3 axis = Vec3::UnitX();        // stretch direction (in the disc plane)
   Vec3 transverse = Vec3::UnitY();  // in-plane direction perpendicular to axis
   double contactFraction = 0.02;    // fraction of the vertices at EACH end, (0, 0.5]
-  // Steps per force. The defaults suit healthyRbcFedosov2010 (dt = 6.8e-4,
-  // D_A relaxes in ~500 steps): 2.7 model times to relax, 1.4 to average.
+  // Steps per force. The defaults suit healthyRbcFedosov2010 (dt = 6.8e-4;
+  // D_A's relaxation time: validation/rbcStretching/README.md): 2.7 model
+  // times to relax, 1.4 to average.
   long relaxSteps = 4000;           // before averaging (>= 0)
   long averageSteps = 2000;         // averaging window (>= sampleEvery)
   int sampleEvery = 50;             // steps between samples (>= 1)
@@ -69,8 +70,8 @@ struct RbcStretchingOptions {
   // shape (SpontaneousAngle::ReferenceShape): the reference cell is then
   // stress-free in bending as it is for the springs. With Fedosov's
   // theta0(Nv) of a sphere the unloaded biconcave mesh is not in bending
-  // equilibrium: it flattens and widens by 0.1 um, which lifts D_T above
-  // the Mills band at 6 of the 13 forces (validation/rbcStretching/README.md).
+  // equilibrium: it flattens and widens, which lifts D_T above the Mills
+  // band at several forces (validation/rbcStretching/README.md).
   SpheroidModelOptions model = [] {
     SpheroidModelOptions m;
     m.spontaneousAngle = SpontaneousAngle::ReferenceShape;

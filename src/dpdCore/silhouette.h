@@ -11,10 +11,9 @@
 //
 // Method (exact, not a raster). Why: marching squares on a binary mask puts
 // the outline at 0/45/90 degrees, and its perimeter error does not shrink
-// with the pixel size (measured for a circle: +6.1 % at 100 px across, +5.5 %
-// at 6400 px); a sub-pixel version needs the exact coverage of each pixel by
-// overlapping triangles, itself a polygon-union problem. The exact union is
-// error-free and faster:
+// with the pixel size (doc/notes.md); a sub-pixel version needs the exact
+// coverage of each pixel by overlapping triangles, itself a polygon-union
+// problem. The exact union is error-free and faster:
 //  1. Project the vertices. A triangle is front- or back-facing by the sign
 //     of its projected area (0 = edge-on).
 //  2. Contour edges: mesh edges whose two triangles do not both face the same
@@ -37,9 +36,8 @@
 // ignored - only the outer boundary is returned. Where the outline pinches
 // to a point the polygon visits that node twice. Cost O(Ne + m log m + k)
 // for Ne mesh edges, m contour edges (~sqrt of Nv) and k candidate pairs
-// of a sweep along u (O(m^2) at worst, m ~ 100 for the shell): 0.06 ms for
-// the 1940-vertex shell (measured, Release), plus 1.4 ms if the topology
-// has to be rebuilt - pass it in.
+// of a sweep along u (O(m^2) at worst); rebuilding the topology costs more
+// than the silhouette - pass it in. Timing: bench/setUpBench.
 #ifndef DPDCORE_SILHOUETTE_H
 #define DPDCORE_SILHOUETTE_H
 
@@ -79,7 +77,7 @@ std::vector<Eigen::Vector2d> projectPoints(const Points& x, const Camera& camera
 // degenerate mesh, NaN coordinates, or a bad camera.
 Polygon2 silhouette(const TriMesh& mesh, const MeshTopology& topology, const Camera& camera,
                     const SilhouetteOptions& opt = {});
-// Builds the topology (a few ms for the 1940-vertex shell), then as above.
+// Builds the topology (the costly part: see above), then as above.
 Polygon2 silhouette(const TriMesh& mesh, const Camera& camera, const SilhouetteOptions& opt = {});
 
 }  // namespace dpd

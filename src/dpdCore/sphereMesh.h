@@ -8,16 +8,15 @@
 //  2. repulsionSteps steps of FIRE minimisation (Bitzek et al. 2006, PRL
 //     97:170201) of a short-range repulsion between the X_i, moving on the
 //     surface; this undoes the Fibonacci lattice's shear (its triangles have
-//     equal areas but edge lengths spread by 12 %) and the map's stretching;
+//     equal areas but unequal edge lengths) and the map's stretching;
 //  3. connectivity: convex hull of the u_i (the spherical Delaunay
 //     triangulation), then Delaunay edge flips measured on the X_i;
 //  4. relaxSweeps spring sweeps (each vertex moves by the mean over its edges
 //     of (l - l0) e, l0 = ideal edge length) each followed by edge flips.
 // Nt = 2 Nv - 4 (Euler), triangles oriented outward. Deterministic: no random
 // numbers, the same mesh for the same arguments on every platform.
-// For 1940 vertices (geometryTest.cpp): edge length relative std 0.047
-// (raw Fibonacci hull 0.125), min angle 44 deg, max aspect ratio 1.30,
-// valences 5-7 only; about 0.07 s of CPU.
+// Element quality (edge-length spread, angles, aspect ratio, valences 5-7)
+// is printed and checked by geometryTest.cpp, the cost by bench/setUpBench.
 #ifndef DPDCORE_SPHEREMESH_H
 #define DPDCORE_SPHEREMESH_H
 

@@ -341,7 +341,7 @@ void SpheroidModel::step() {
 namespace {
 // True if every entry is finite (neither NaN nor infinite): its exponent
 // bits are not all ones. An integer OR-reduction that the compiler
-// vectorises (Eigen's allFinite() was 2 % of a shell step, callgrind).
+// vectorises, instead of Eigen's allFinite() (its cost: bench/README.md).
 bool allFinite(const Points& a) {
   constexpr std::uint64_t expMask = 0x7ff0000000000000ULL;
   const double* p = a.data();

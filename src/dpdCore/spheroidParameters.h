@@ -79,11 +79,10 @@
 //   does not depend on Nv. A fixed mass per vertex (the former
 //   particleMass for every particle) makes the total mass grow as Nv: on
 //   the 80 um shell under the compression schedule of src/modelGap the
-//   shell then rings with a period growing as sqrt(Nv) (0.03 s at 162
-//   vertices, 0.25 s at 2562) and its camera strain differed by RMS 0.019
-//   (162 vs 642) and 0.044 (642 vs 2562); with one rho_s the differences
-//   shrink, 0.0041 and 0.0025 (tutorials/modelGap/README.md, "Is the
-//   shell resolution-converged?"). The default is the paper's shell at its
+//   shell then rings with a period growing as sqrt(Nv) and its camera
+//   strain differs more between successive resolutions as Nv grows; with
+//   one rho_s the differences shrink (tutorials/modelGap/doc/notes.md, "Is
+//   the shell resolution-converged?"). The default is the paper's shell at its
 //   resolution: one model mass per vertex of the 1940-vertex, D0^M =
 //   286.07 shell. The core particles keep particleMass (the core is a DPD
 //   fluid of a given number density, independent of Nv).

@@ -16,14 +16,9 @@
 //     lambda = 0.65 to cancel the O(dt) temperature error of their fluid at
 //     dt = 0.04, but the optimum depends on gamma and the force field
 //     (Nikunen, Karttunen & Vattulainen 2003), and lambda != 1/2 gives up
-//     time reversibility of the conservative part. Measured kinetic T of the
-//     Groot-Warren fluid (rho 3, a 25, gamma 4.5, kBT 1, N 3000):
-//
-//         dt       0.0025   0.01    0.02    0.04
-//         l = 0.5  0.999    1.004   1.012   1.029
-//         l = 0.65    -     0.999   1.001   1.001
-//
-//     At dt = 0.01 the error at lambda = 1/2 is 0.4 %, so we keep the
+//     time reversibility of the conservative part. At dt = 0.01 the error
+//     at lambda = 1/2 is small (the kinetic T of the Groot-Warren fluid
+//     against dt and lambda: doc/notes.md, bench/README.md), so we keep the
 //     standard scheme as default; lambda is a parameter.
 //
 //     The force is a template parameter, called once per step:

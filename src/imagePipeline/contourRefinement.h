@@ -2,11 +2,11 @@
 //
 // Why: the chain of boundary-pixel centres (cv::findContours) is a staircase
 // half a pixel inside the true edge; its length overestimates the perimeter
-// by several per cent (8-connected chain on a circle: measured +5 % at any
-// radius, see tests/imagePipeline) and the bias depends on the orientation
-// of the edge, so it does NOT cancel exactly in the strain relative to the
-// first frame when the shape changes (measured in the tests). The grey
-// levels hold the edge to a fraction of a pixel:
+// by several per cent and the bias depends on the orientation of the edge,
+// so it does NOT cancel exactly in the strain relative to the first frame
+// when the shape changes (README.md, "Accuracy"; printed by
+// tests/imagePipeline/ellipseFramesTest.cpp). The grey levels hold the
+// edge to a fraction of a pixel:
 //
 // Method, for every chain vertex p (pixel centre):
 //  1. outward normal n from the chord p(i+k) - p(i-k) of the chain (k = 3);

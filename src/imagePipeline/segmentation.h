@@ -27,7 +27,7 @@
 //     the walls: their outline follows the wall line there;
 //  8. sub-pixel refinement (contourRefinement.h) on the signal blurred with
 //     a Gaussian of preBlur pixels.
-// Cost: ~10-20 ms for 1024 x 1024 on one core.
+// Cost per frame: printed by bench/imagePipelineBench (README.md, "Speed").
 #ifndef IMAGEPIPELINE_SEGMENTATION_H
 #define IMAGEPIPELINE_SEGMENTATION_H
 

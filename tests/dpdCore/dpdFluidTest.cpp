@@ -44,9 +44,9 @@ TEST(DpdFluid, PairForcesSumToZeroAndMomentumIsConserved) {
 }
 
 TEST(DpdFluid, KineticTemperatureEqualsKbt) {
-  // dt = 0.01, lambda = 1/2: the O(dt) temperature error is +0.4 % here
-  // (measured: +0.1 % at dt = 0.0025, +1.2 % at 0.02, +3 % at 0.04), the
-  // spread of this average over seeds 0.2 %. Tolerance 2 % (brief).
+  // dt = 0.01, lambda = 1/2: the O(dt) temperature error and the spread of
+  // this average over seeds are well inside the tolerance (doc/notes.md,
+  // velocityVerlet.h). Tolerance 2 % (brief).
   DpdFluid fluid(grootWarren(3000, 0.01, 11));
   fluid.run(500);  // 5 time units from the random start (T relaxes in ~0.1)
   double T = 0.0;
@@ -65,8 +65,8 @@ TEST(DpdFluid, PressureAndTemperatureMatchLammps) {
   //     T = 1.0278 (standard error ~0.0006), P = 23.842 (~0.005).
   // At dt = 0.04 both codes share the +2.8 % temperature error of
   // velocity-Verlet (lambda = 1/2) DPD; P includes all pair forces.
-  // Spread of this run's averages over 5 seeds: T 0.0013, P 0.004.
-  // Tolerances: T 1 %, P 0.5 % (both > 7 standard deviations).
+  // Tolerances: T 1 %, P 0.5 % (both > 7 standard deviations of this
+  // run's averages over seeds: doc/notes.md).
   DpdFluid fluid(grootWarren(3000, 0.04, 13));
   fluid.run(200);
   double T = 0.0, P = 0.0;

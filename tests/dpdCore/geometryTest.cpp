@@ -1,7 +1,8 @@
 // Sphere and Evans-Fung meshes (sphereMesh.h, evansFung.h): counts, Euler
 // characteristic, closedness and orientation, element quality, area and
 // volume against the exact shapes. Quality thresholds were set from the
-// measured values (stated next to each) with a margin, not tuned to pass.
+// measured values (doc/notes.md; most are printed by the tests) with a
+// margin, not tuned to pass.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -66,7 +67,7 @@ TEST(GeometrySphere, EveryVertexCountFrom12To80AndRawHull) {
 
 TEST(GeometrySphere, TwelveVerticesGiveTheRegularIcosahedron) {
   const dpd::MeshQuality q = dpd::meshQuality(dpd::makeSphere(12, 1.0));
-  EXPECT_LT(q.relStdEdge, 1e-6);  // measured 0 to print precision
+  EXPECT_LT(q.relStdEdge, 1e-6);  // regular: all edges equal
   EXPECT_EQ(q.valenceCount.back(), 12);
   EXPECT_EQ(q.valenceCount.size(), 6u);  // all valence 5
   EXPECT_NEAR(q.meanEdge, 4.0 / std::sqrt(10.0 + 2.0 * std::sqrt(5.0)), 1e-6);
@@ -78,19 +79,19 @@ TEST(GeometrySphere, Quality1940) {
   expectClosedSphereTopology(m, 1940);
   const dpd::MeshQuality q = dpd::meshQuality(m);
   std::cout << "makeSphere(1940, 143):\n" << q;
-  EXPECT_LT(q.relStdEdge, 0.06);       // measured 0.047
-  EXPECT_GT(q.minAngle, 40.0);         // measured 44.2 degrees
-  EXPECT_LT(q.maxAngle, 90.0);         // measured 84.2: acute triangles only
-  EXPECT_LT(q.maxAspectRatio, 1.4);    // measured 1.30
-  EXPECT_GT(q.minEdge, 0.75 * q.meanEdge);  // measured 0.82
-  EXPECT_LT(q.maxEdge, 1.3 * q.meanEdge);   // measured 1.21
+  EXPECT_LT(q.relStdEdge, 0.06);
+  EXPECT_GT(q.minAngle, 40.0);
+  EXPECT_LT(q.maxAngle, 90.0);         // acute triangles only
+  EXPECT_LT(q.maxAspectRatio, 1.4);
+  EXPECT_GT(q.minEdge, 0.75 * q.meanEdge);
+  EXPECT_LT(q.maxEdge, 1.3 * q.meanEdge);
   for (std::size_t k = 0; k < q.valenceCount.size(); ++k) {
     if (k < 5 || k > 7) {
       EXPECT_EQ(q.valenceCount[k], 0) << "valence " << k;
     }
   }
-  // The raw Fibonacci hull is much worse (relative spread 0.125): the
-  // relaxation is what makes the edges uniform.
+  // The raw Fibonacci hull is much worse: the relaxation is what makes the
+  // edges uniform.
   const dpd::MeshQuality raw = dpd::meshQuality(dpd::makeSphere(1940, r, 0, 0));
   EXPECT_GT(raw.relStdEdge, 0.1);
   EXPECT_LT(q.relStdEdge, 0.5 * raw.relStdEdge);
@@ -99,9 +100,9 @@ TEST(GeometrySphere, Quality1940) {
   const double a = dpd::surfaceArea(m) / (4.0 * M_PI * r * r);
   const double v = dpd::signedVolume(m) / (4.0 / 3.0 * M_PI * r * r * r);
   EXPECT_LT(a, 1.0);
-  EXPECT_GT(a, 0.99);  // measured 0.9984
+  EXPECT_GT(a, 0.99);
   EXPECT_LT(v, 1.0);
-  EXPECT_GT(v, 0.99);  // measured 0.9970
+  EXPECT_GT(v, 0.99);
 }
 
 // Deterministic: the same mesh for the same arguments (its cost is printed
@@ -169,10 +170,10 @@ TEST(GeometryEvansFung, AreaVolumeAgainstReferenceAndExactShape) {
   const double a = dpd::surfaceArea(m), v = dpd::signedVolume(m);
   std::cout << "Evans-Fung 1940: area " << a << " (exact " << aExact << "), volume " << v
             << " (exact " << vExact << ")\n";
-  EXPECT_NEAR(a, 135.0, 0.03 * 135.0);       // measured 133.77
-  EXPECT_NEAR(v, 94.0, 0.03 * 94.0);         // measured 93.69
-  EXPECT_NEAR(a, aExact, 0.005 * aExact);    // measured -0.24 %
-  EXPECT_NEAR(v, vExact, 0.007 * vExact);    // measured -0.43 %
+  EXPECT_NEAR(a, 135.0, 0.03 * 135.0);
+  EXPECT_NEAR(v, 94.0, 0.03 * 94.0);
+  EXPECT_NEAR(a, aExact, 0.005 * aExact);
+  EXPECT_NEAR(v, vExact, 0.007 * vExact);
   EXPECT_LT(a, aExact);                      // chords cut the curved surface
 }
 
@@ -190,10 +191,10 @@ TEST(GeometryEvansFung, VerticesOnSurfaceAndGoodQuality) {
   EXPECT_GT(rhoMax, 0.499 * d0);
   const dpd::MeshQuality q = dpd::meshQuality(m);
   std::cout << "makeEvansFung(1940, 7.82):\n" << q;
-  EXPECT_LT(q.relStdEdge, 0.06);     // measured 0.043
-  EXPECT_GT(q.minAngle, 38.0);       // measured 42.8 degrees
-  EXPECT_LT(q.maxAspectRatio, 1.45); // measured 1.31
-  // Far better than the sphere mesh mapped without relaxation (0.167).
+  EXPECT_LT(q.relStdEdge, 0.06);
+  EXPECT_GT(q.minAngle, 38.0);
+  EXPECT_LT(q.maxAspectRatio, 1.45);
+  // Far better than the sphere mesh mapped without relaxation.
   EXPECT_GT(dpd::meshQuality(dpd::makeEvansFung(1940, d0, 0, 0)).relStdEdge, 0.15);
 }
 

@@ -162,7 +162,7 @@ TEST(MembraneBendingRigidity, FedosovKbGivesTheLatticeTheRigidityKc) {
 
 TEST(MembraneBendingRigidity, SphereEnergyIsFourPiKbOverSqrt3) {
   // 4 pi (2 kappa + kappa_G) = 4 pi kb / sqrt3 with kappa_G = -(4/3) kappa:
-  // the shell meshes (12 five-fold vertices, edge length spread ~5 %).
+  // the shell meshes (12 five-fold vertices, edge lengths not uniform).
   const double kb = 2.0;
   for (int nv : {500, 2000}) {
     const TriMesh mesh = makeSphere(nv, 10.0);

@@ -244,8 +244,8 @@ TEST(ObservablesSilhouette, WrinkledShellsMatchRaster) {
     const Vec3 d(uni(), uni(), uni());
     const dpd::Camera cam = dpd::Camera::fromDirection(d, Vec3(uni(), uni(), uni()));
     const Polygon2 s = dpd::silhouette(m, cam);
-    // Raster error ~ (cells on the outline) / (cells inside) ~ 1e-4 at n = 1000
-    // (measured 1e-6..3e-5 at n = 1200).
+    // Raster error ~ (cells on the outline) / (cells inside) ~ 1e-4 at
+    // n = 1000.
     const double raster = rasterUnionArea(m, cam, 1000);
     EXPECT_NEAR(dpd::polygonSignedArea(s) / raster, 1.0, 3e-4) << "trial " << trial;
     const std::vector<Vector2d> p = dpd::projectPoints(m.x, cam);

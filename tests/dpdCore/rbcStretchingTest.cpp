@@ -14,8 +14,8 @@
 // Spontaneous angles: one per hinge from the Evans-Fung mesh
 // (SpontaneousAngle::ReferenceShape, the default of RbcStretchingOptions),
 // so that the reference cell is stress-free in bending as it is for the
-// springs; with Fedosov's theta0(Nv) of a sphere D_T lies 0.01-0.12 um
-// above the band at 6 of the 13 forces (validation/rbcStretching/README.md).
+// springs; with Fedosov's theta0(Nv) of a sphere D_T lies above the band
+// at several forces (validation/rbcStretching/README.md).
 //
 // Speed-up, not a change of the model: the steady shapes are Boltzmann
 // averages of the energy and do not depend on the membrane viscosity
@@ -23,10 +23,10 @@
 // eta_m^M = 12.5 instead of the preset's 100: the automatic time step is 8
 // times larger (0.0054, now limited by the elastic terms), the viscous time
 // t_m = eta_m D0 / Y 8 times shorter (46 steps), and 2000 steps are ~40 t_m.
-// Measured: the diameters agree with the preset-viscosity run of
-// 10000 + 10000 steps per force within 0.03 um (D_T at 19.3 pN 7.030 vs
-// 7.058 um, band top 7.102). Cost: 13 x 4000 steps of a 500-vertex shell,
-// ~4 s on one core, paid by each of the two sweep tests.
+// The diameters agree with those of the preset-viscosity run of
+// 10000 + 10000 steps per force (validation/rbcStretching/README.md).
+// Cost: 13 x 4000 steps of a 500-vertex shell, paid by each of the two
+// sweep tests.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -87,7 +87,7 @@ std::vector<RbcStretchingPoint>* RbcStretchingSweep::sim_ = nullptr;
 double RbcStretchingSweep::um_ = 0.0;
 
 // ctest runs every test in its own process (gtest_discover_tests), so each
-// TEST_F of this fixture pays for the sweep (~4 s): two of them only.
+// TEST_F of this fixture pays for the whole sweep: two of them only.
 
 TEST_F(RbcStretchingSweep, AxialDiameterInsideMillsBandAreaAndVolumeHeld) {
   ASSERT_EQ(sim_->size(), rows_->size());
@@ -175,7 +175,8 @@ TEST(RbcStretchingDriver, RejectsInconsistentInput) {
 TEST(RbcStretchingDriver, ZeroForceKeepsTheCellAndAForcePullsItOut) {
   // Short runs: without load the diameters stay those of the mesh (7.8 um,
   // within 2 %); 100 pN on the 2 % patches lengthens it by > 30 % within
-  // 3000 steps (the D_A relaxation time is ~500 steps).
+  // 3000 steps (the D_A relaxation time:
+  // validation/rbcStretching/README.md).
   RbcCase c;
   RbcStretchingOptions o;
   o.relaxSteps = 2000;

@@ -14,14 +14,14 @@
 // What it guards: the shell's mass. With one model mass per vertex (the
 // former particleMass of every particle) the shell's total mass grows as
 // Nv and so does its artificial inertia: the shell rings with a period
-// ~ sqrt(Nv), and the differences GREW with Nv (measured on the modelGap
-// schedule: camera strain RMS 0.019 for 162 vs 642, 0.044 for 642 vs
-// 2562). The mass is now a surface density rho_s (spheroidParameters.h),
+// ~ sqrt(Nv), and the differences GREW with Nv (on the modelGap schedule:
+// tutorials/modelGap/doc/notes.md, "Is the shell resolution-converged?").
+// The mass is now a surface density rho_s (spheroidParameters.h),
 // each vertex carrying rho_s A0tot / Nv. The last test runs the old
 // per-vertex mass as a control and checks that this test's criterion
 // rejects it (so the criterion can fail).
 //
-// Runtime: about 4 s in Release (the 642-vertex runs dominate).
+// Runtime: the 642-vertex runs dominate.
 #include <gtest/gtest.h>
 
 #include <cmath>

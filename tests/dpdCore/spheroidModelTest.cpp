@@ -54,9 +54,8 @@ TEST(SpheroidModel, EquipartitionGivesTheTemperature) {
   SmallSpheroid s(120e-6, 362);
   SpheroidModel model(s.params, s.mesh);
   // The randomly packed core anneals for tens of time units after the
-  // start (its conservative energy, a rc >> kBT, is released as heat: the
-  // core is 7 % too hot at t = 30 and 0.2 % over t = 60-130 in a run of
-  // this shell), so equilibrate 40 time units, then sample 40.
+  // start (its conservative energy, a rc >> kBT, is released as heat;
+  // doc/notes.md), so equilibrate 40 time units, then sample 40.
   const long equilibrate = std::lround(40.0 / s.params.timeStep);
   model.advance(equilibrate);
   double shell = 0.0, core = 0.0;

@@ -44,9 +44,9 @@ WallCase makeCase() {
 // pixel), the area within 1 %, the perimeter within 0.5 % and the outline
 // inside the channel. Without a background frame the walls' own blur
 // darkens the wedge between spheroid and wall, which the outline partly
-// includes at each contact corner: the perimeter comes out +0.4..0.46 %
-// long (printed), close to the bound; subtract a background frame where
-// the perimeter itself matters.
+// includes at each contact corner: the perimeter comes out long (printed;
+// src/imagePipeline/README.md, "Accuracy"), close to the bound; subtract a
+// background frame where the perimeter itself matters.
 void check(const WallCase& w, const std::vector<FrameResult>& res, const char* how) {
   for (std::size_t i = 0; i < w.exact.size(); ++i) {
     ASSERT_TRUE(res[i].ok) << how << " frame " << i << ": " << res[i].reason;

@@ -52,7 +52,7 @@ TEST(modelGapEffects, ScheduleAndSmallRun) {
 
   // A 42-vertex shell for 60 ms: the compression flattens the outline
   // (X seen vertical shrinks); a prestress of 1e-6 N/m (0.16 mu0) stiffens
-  // the shell (measured: the strain at 30 ms drops by 7 %) and shrinks it
+  // the shell (the strain at 30 ms drops; doc/notes.md) and shrinks it
   // a little (kv dV/V = 2 T0/R: 6e-5 of the volume).
   CompressionSetup c;
   c.physical.diameter = 80e-6;

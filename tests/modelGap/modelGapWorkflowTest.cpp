@@ -2,8 +2,7 @@
 // shell at another shear modulus, the recalibration that ends with a fit of
 // the fine shell recovers that modulus and fits the data better than the
 // coarse shell with the correction frozen at the model as given.
-// A 42-vertex model, a 162-vertex "measurement", a 70 ms schedule (about
-// 5 s of CPU).
+// A 42-vertex model, a 162-vertex "measurement", a 70 ms schedule.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -74,9 +74,9 @@ volVectorField fB
 //   faceFlux    a face flux beside the pressure's, reconstructed to the cells
 //               (buoyantPimpleFoam's force-balanced form): a spread membrane
 //               force that a pressure jump balances leaves no spurious
-//               velocity through the membrane. tutorials/capsuleShear: D12
-//               7 % above R&P at Ca 0.05 instead of 13 %. The cell values
-//               come from reconstructFaceFlux.H (not fvc::reconstruct).
+//               velocity through the membrane (the two forms compared:
+//               tutorials/capsuleShear/README.md). The cell values come
+//               from reconstructFaceFlux.H (not fvc::reconstruct).
 enum class bodyForceForm { cellSource, faceFlux };
 const Enum<bodyForceForm> bodyForceFormNames
 ({
