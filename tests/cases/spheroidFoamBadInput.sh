@@ -66,7 +66,7 @@ expectFail wallStrengthTooLarge "$walled;
     "Entry 'strength' = 50 \[N\]" "expected a value in (0, 1\]"
 expectFail lubricationMisspelt "$walled;
     foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { minGapp 1e-7; } }' $sp >/dev/null" \
-    "minGapp" "actsOn" "minGap" "thermalNoise" "resolvedPart"
+    "Unknown entry 'minGapp'" "Valid entries: 4(actsOn resolvedPart minGap maxGap)" "spheroidProperties"
 expectFail lubricationTooStiff "$walled;
     foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { actsOn membrane; minGap 1e-12; } }' $sp >/dev/null" \
     "Entry 'minGap' 1e-12 m" "below 2 x the DPD time step" "Raise minGap"
@@ -76,15 +76,26 @@ expectFail lubricationActsOn "$walled;
 expectFail lubricationResolvedPart "$walled;
     foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { resolvedPart guessed; } }' $sp >/dev/null" \
     "Unknown resolvedPart type guessed" "2(assumed measured)" "spheroidProperties"
+# Each film (actsOn) takes only its own entries: the other's are refused,
+# naming the entry, the file and the valid entries
+expectFail lubricationMisspeltMembrane "$walled;
+    foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { actsOn membrane; thermalNois false; } }' $sp >/dev/null" \
+    "Unknown entry 'thermalNois'" "Valid entries: 4(actsOn minGap maxGap thermalNoise)" "spheroidProperties"
 expectFail lubricationMeasuredOnMembrane "$walled;
     foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { actsOn membrane; resolvedPart measured; } }' $sp >/dev/null" \
-    "resolvedPart' measured" "needs actsOn fluid"
+    "Unknown entry 'resolvedPart'" "Valid entries: 4(actsOn minGap maxGap thermalNoise)" "spheroidProperties"
+expectFail lubricationAssumedOnMembrane "$walled;
+    foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { actsOn membrane; resolvedPart assumed; } }' $sp >/dev/null" \
+    "Unknown entry 'resolvedPart'" "Valid entries: 4(actsOn minGap maxGap thermalNoise)" "spheroidProperties"
 expectFail lubricationMaxGap "$walled;
     foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { minGap 2e-7; maxGap 1e-7; } }' $sp >/dev/null" \
     "Entry 'maxGap' 1e-07 m" "expected more than minGap 2e-07 m"
 expectFail lubricationNoiseOnFluid "$walled;
     foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { actsOn fluid; thermalNoise true; } }' $sp >/dev/null" \
-    "Entry 'thermalNoise'" "applies to actsOn membrane only"
+    "Unknown entry 'thermalNoise'" "Valid entries: 4(actsOn resolvedPart minGap maxGap)" "spheroidProperties"
+expectFail lubricationNoiseOffOnFluid "$walled;
+    foamDictionary -entry wall -set '{ range 2e-6; strength 1e-9; lubrication { thermalNoise false; } }' $sp >/dev/null" \
+    "Unknown entry 'thermalNoise'" "Valid entries: 4(actsOn resolvedPart minGap maxGap)" "spheroidProperties"
 expectFail tooStiff "foamDictionary -entry coupling/relaxationTime -set 1e-7 $sp >/dev/null" \
     "relaxation time" "below 2 x the DPD time step"
 expectFail implicitNotBool "foamDictionary -entry coupling/implicitFluidDrag -add maybe $sp >/dev/null" \

@@ -58,9 +58,11 @@ for variant in fluid:assumed fluid:measured membrane:assumed fluid:measured:6e-0
 do
 IFS=: read -r on part maxGap <<< "$variant"
 l=$(copyTutorial spheroidBox spheroidFoamWall.film.$on.$part${maxGap:+.$maxGap})
-noise=""; [ "$on" = membrane ] && noise="thermalNoise false;"   # the fluid's film has none
+# each film takes only its own entries: resolvedPart on the fluid,
+# thermalNoise on the membrane (whose resolved part is always assumed)
+own="resolvedPart $part;"; [ "$on" = membrane ] && own="thermalNoise false;"
 gap=""; [ -n "$maxGap" ] && gap="maxGap $maxGap;"
-(setUp "$l" "{ range 3e-6; strength 1e-9; lubrication { actsOn $on; resolvedPart $part; $noise $gap } }" "$slide" \
+(setUp "$l" "{ range 3e-6; strength 1e-9; lubrication { actsOn $on; $own $gap } }" "$slide" \
     && spheroidFoam > log.spheroidFoam 2>&1) || fail "sliding with the film on the $on: the run failed (see $l)"
 # setup.dat: name value unit
 setup=$l/postProcessing/spheroid/0/setup.dat

@@ -48,52 +48,17 @@ Description
     construction (triangulated, the boundary's outward orientation kept),
     and searched with an indexedOctree (triSurfaceSearch), so every
     processor computes the same forces for the whole shell. The wall takes
-    the reaction (the force is external to fluid + particles). A vertex
-    still beyond the search radius since its last search is not searched
-    again (exact; DebugSwitches { spheroidWallContact 1; } checks it).
+    the reaction. A vertex still beyond the search radius since its last
+    search is not searched again (exact; DebugSwitches
+    { spheroidWallContact 1; } checks it). At start, check() refuses a
+    shell that crosses a wall.
 
-    At start, check() refuses (FatalError naming the vertex, its position
-    and its distance) a shell that crosses a wall.
-
-    Optional sub-grid lubrication (sub-dictionary \c lubrication;
-    dpdCore/wallLubrication.h): the tangential shear of the film between a
-    vertex and the wall, gamma_i = mu a_i (1/d_i - 1/d_P), for d_i below
-    d_P, the distance from the nearest wall face to its cell centre, over
-    which the mesh already resolves the wall shear. mu = rho nu of
-    constant/transportProperties, a_i the vertex's third of its triangles.
-    Without it, a film thinner than the wall cells (the contact keeps about
-    0.75 range) is sheared as if it were d_P thick, and a spheroid sliding
-    along the walls is carried faster the coarser the mesh
-    (tutorials/spheroidConstriction, "Mesh independence"). Where it acts:
-    - \c fluid (default): a momentum sink of the fluid,
-      beta_w U with beta_w = sum_i gamma_i delta_h(x - X_i)/rho, implicit in
-      the momentum equation (spheroidFoam's UEqn.H; isotropic: it damps
-      the normal motion under the vertex too, which the squeeze film
-      resists even more). The membrane follows the fluid it is coupled to.
-      With \c resolvedPart measured (fluid only) the subtracted part is not
-      assumed (mu v/d_P: the wall cell moving with the shell) but taken
-      from the wall cell's velocity u_P: the sink takes the film's whole
-      mu a_i/d_i and the source sum_i mu a_i u_P,t/d_P delta_h/rho gives
-      back the wall shear the mesh already has there (the wall cells'
-      velocities gathered from every processor each fluid step). Measured
-      in tutorials/spheroidConstriction: the transit speed on 13k and
-      51.6k cells agrees to 0.35 % (2 % assumed, 4 % without the film).
-      Where the film ends: without \c maxGap, at d_P (the corrected friction
-      vanishes there). But a wall cell as thin as the film does not resolve
-      it either: the kernel smooths the membrane's velocity over its width
-      h, so the wall cell's velocity u_P at the membrane's distance is well
-      below the membrane's (measured on 177k cells in the constriction: u_P
-      = 0.110 mm/s at 3.0 um from the wall under contact vertices moving at
-      0.185 mm/s), and the wall shear mu u_P/d_P falls short of the film's
-      mu v/d. With \c maxGap (resolvedPart measured) the film is every
-      vertex with d < maxGap, whatever d_P: the sink mu a_i/d_i and the
-      source that cancels the mesh's own wall shear there act on every
-      mesh alike.
-    - \c membrane: the force -gamma_i (I - n n) v_i, with its thermal noise,
-      on the shell vertices. With the frictional coupling the fluid at the
-      vertex then slips through the membrane by gamma_i v_i/zeta, a large
-      fraction of the speed where gamma_i ~ zeta (measured: the
-      constriction's contact vertices), so the film is felt only in part.
+    Optional sub-grid wall film (sub-dictionary \c lubrication): the
+    tangential shear of the film between a vertex and the wall that the
+    mesh does not resolve, a run-time selectable spheroidWallFilm, selected
+    by \c actsOn: \c fluid (default, spheroidWallFilms::fluidFilm) or
+    \c membrane (spheroidWallFilms::membraneFilm), each with its own
+    entries.
 
 Usage
     \verbatim
@@ -105,11 +70,9 @@ Usage
         lubrication                     // optional: default none
         {
             actsOn      fluid;          // fluid | membrane; default fluid
-            resolvedPart measured;      // assumed | measured; default assumed
-            minGap      2e-7;           // [m] optional: default range/10
-            maxGap      4e-6;           // [m] optional: default d_P
-            // thermalNoise true;       // actsOn membrane only (an error
-                                        // with fluid): default true
+            resolvedPart measured;      // fluid only
+            minGap      2e-7;           // [m]
+            maxGap      4e-6;           // [m]
         }
     }
     \endverbatim
@@ -118,16 +81,13 @@ Usage
         patches  | wall patch names or regular expressions  | no  | all wall patches
         range    | distance below which the force acts [m], (0, 1e-3] | yes |
         strength | force at contact, d = 0 [N], (0, 1]       | yes |
-        lubrication | sub-grid film shear (above)           | no  | none
-        actsOn   | fluid or membrane (above)                | no  | fluid
-        resolvedPart | assumed or measured (fluid only, above) | no | assumed
-        minGap   | gap below which the film friction stays that of minGap [m], (0, 1e-3] | no | range/10
-        maxGap   | the film's largest thickness: vertices nearer the wall are in it (assumed: and nearer than d_P) [m], (0, 1e-3] | no | d_P of each wall face
-        thermalNoise | the film friction's random force (membrane only: an error with fluid) | no | true
+        lubrication | the sub-grid film (spheroidWallFilm)  | no  | none
     \endtable
 
 SourceFiles
     spheroidWallContact.C
+    spheroidWallContactForces.C
+    spheroidWallContactFilm.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -138,11 +98,11 @@ SourceFiles
 #include "triSurface.H"
 #include "triSurfaceSearch.H"
 
+#include "spheroidWallFilm.H"
+
 #include "spheroidParameters.h"
 #include "wallLubrication.h"
 #include "types.h"
-
-#include <memory>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -176,32 +136,17 @@ class spheroidWallContact
         //  the face's cell (the resolved film)
         scalarList cellDistance_;
 
-        //- The sub-grid film (model units), if lubrication is on
-        std::unique_ptr<dpd::WallLubrication> lubrication_;
+        //- The sub-grid film, if lubrication is on
+        autoPtr<spheroidWallFilm> film_;
 
         //- Its random seed; the shell's triangles; scratch vertex areas
         std::uint64_t seed_;
         std::vector<dpd::Triangle> shellTriangles_;
         mutable Eigen::VectorXd vertexArea_;
 
-        //- Largest cellDistance_ or maxGap_ [m]: the search radius with
+        //- Largest cellDistance_ or maxGap [m]: the search radius with
         //  lubrication
         scalar searchRadius_;
-
-        //- The film's largest thickness [m] (lubrication maxGap); 0: the
-        //  film ends at each wall face's d_P
-        scalar maxGap_;
-
-        //- The film's viscosity [Pa s] and smallest gap [m], as given
-        scalar filmViscosity_, filmMinGap_;
-
-        //- The film's friction a momentum sink of the fluid (else a force
-        //  on the shell vertices)
-        bool filmOnFluid_;
-
-        //- resolvedPart measured: the mesh's part is mu u_P/d_P with the
-        //  wall cell's velocity u_P (else mu v/d_P, assumed)
-        bool measuredResolved_;
 
         //- This processor's wall triangles: their patch and patch face
         labelList localTriPatch_, localTriFace_;
@@ -219,14 +164,15 @@ class spheroidWallContact
 
     // Private Member Functions
 
-        //- Whether a vertex d [m] from wall triangle t is in the film:
-        //  d < maxGap, or without maxGap d < d_P of the triangle's face
+        //- Whether a vertex d [m] from wall triangle t is in the film
+        //  (lubrication on): d < maxGap, or without maxGap d < d_P of the
+        //  triangle's face
         bool inFilm(const scalar d, const label t) const
         {
-            return d < (maxGap_ > 0 ? maxGap_ : cellDistance_[t]);
+            return film_->inFilm(d, cellDistance_[t]);
         }
 
-        //- Read the lubrication sub-dictionary; mu [Pa s]
+        //- Select the film of the lubrication sub-dictionary; mu [Pa s]
         void readLubrication
         (
             const dictionary& dict,
@@ -295,24 +241,17 @@ public:
         //- Whether the sub-grid film is on
         bool lubricated() const
         {
-            return bool(lubrication_);
+            return film_.valid();
         }
 
         //- The film's set-up, SI: viscosity [Pa s], minGap and maxGap [m]
         //  (0: each face's d_P), the smallest and largest d_P [m]
-        scalarList filmSetup() const
-        {
-            return
-            {
-                filmViscosity_, filmMinGap_, maxGap_,
-                min(cellDistance_), max(cellDistance_)
-            };
-        }
+        scalarList filmSetup() const;
 
         //- Whether it acts on the fluid (actsOn fluid)
         bool filmOnFluid() const
         {
-            return lubricated() && filmOnFluid_;
+            return lubricated() && film_->onFluid();
         }
 
         //- The film's friction gamma_i (model units) of the vertices
@@ -330,7 +269,7 @@ public:
         //- Whether the resolved part is measured (resolvedPart measured)
         bool measuredResolved() const
         {
-            return filmOnFluid() && measuredResolved_;
+            return filmOnFluid() && film_->measuredResolved();
         }
 
         //- Gather the wall cells' velocity (resolvedPart measured)

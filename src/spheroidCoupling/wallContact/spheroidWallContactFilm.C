@@ -26,37 +26,10 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "spheroidWallContact.H"
-#include "spheroidEntryChecks.H"
-#include "checkEntries.H"
-#include "getEnum.H"
 #include "volFields.H"
 
-// The sub-grid wall film (lubrication sub-dictionary): its set-up and the
-// friction per vertex
-
-// * * * * * * * * * * * * * * * Local Data  * * * * * * * * * * * * * * * * //
-
-namespace
-{
-
-// lubrication { actsOn }: where the film's friction goes
-enum class filmSide { fluid, membrane };
-const Foam::Enum<filmSide> filmSideNames
-({
-    {filmSide::fluid, "fluid"},
-    {filmSide::membrane, "membrane"}
-});
-
-// lubrication { resolvedPart }: the wall shear the mesh already has
-enum class resolvedShear { assumed, measured };
-const Foam::Enum<resolvedShear> resolvedShearNames
-({
-    {resolvedShear::assumed, "assumed"},
-    {resolvedShear::measured, "measured"}
-});
-
-} // End anonymous namespace
-
+// The sub-grid wall film (lubrication sub-dictionary, a spheroidWallFilm):
+// its selection and the friction per vertex
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
@@ -67,7 +40,6 @@ void Foam::spheroidWallContact::readLubrication
     const scalar mu
 )
 {
-    using namespace spheroidFoam;
     if (!wallDict.isDict("lubrication"))
     {
         FatalIOErrorInFunction(wallDict)
@@ -75,122 +47,34 @@ void Foam::spheroidWallContact::readLubrication
             << " sub-dictionary { actsOn fluid|membrane; minGap <m>; }"
             << exit(FatalIOError);
     }
-    const dictionary& dict = wallDict.subDict("lubrication");
-    checkEntries
-    (
-        dict, {"actsOn", "minGap", "maxGap", "thermalNoise", "resolvedPart"}
-    );
-    measuredResolved_ =
-        getEnum
+    film_ =
+        spheroidWallFilm::New
         (
-            dict, "resolvedPart", resolvedShearNames, resolvedShear::assumed,
-            "assumed: mu v/d_P, measured: mu u_P/d_P"
-        ) == resolvedShear::measured;
-    filmOnFluid_ =
-        getEnum
-        (
-            dict, "actsOn", filmSideNames, filmSide::fluid,
-            "fluid: the film's friction as a momentum sink of the fluid at"
-            " the vertices, membrane: a force on the shell vertices"
-        ) == filmSide::fluid;
-    if (measuredResolved_ && !filmOnFluid_)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'resolvedPart' measured in " << dict.name()
-            << " needs actsOn fluid (the wall cells' velocity enters the"
-            << " fluid's momentum equation)" << exit(FatalIOError);
-    }
-    if (mu <= 0)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Sub-grid lubrication (" << dict.name() << ") needs the"
-            << " fluid's viscosity: entry 'nu' [m^2/s] of constant/"
-            << "transportProperties, with 'rho' [kg/m^3]"
-            << exit(FatalIOError);
-    }
-    scalar minGap = 0.1*range_;
-    if (dict.found("minGap", keyType::LITERAL))
-    {
-        minGap = getInRange(dict, "minGap", 0, 1e-3, true, false, "m");
-    }
-    // The film on the fluid is a momentum sink without a random force (the
-    // fluid carries none): a noise switch there would be silently ignored
-    if (filmOnFluid_ && dict.found("thermalNoise", keyType::LITERAL))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'thermalNoise' in " << dict.name() << " applies to"
-            << " actsOn membrane only: the film on the fluid has no random"
-            << " force. Remove it, or set actsOn membrane"
-            << exit(FatalIOError);
-    }
-    maxGap_ = 0;
-    if (dict.found("maxGap", keyType::LITERAL))
-    {
-        maxGap_ = getInRange(dict, "maxGap", 0, 1e-3, true, false, "m");
-        if (maxGap_ <= minGap)
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry 'maxGap' " << maxGap_ << " m in " << dict.name()
-                << ": expected more than minGap " << minGap << " m (the"
-                << " film lies between them)" << exit(FatalIOError);
-        }
-    }
-    const bool noise =
-        !filmOnFluid_
-     && dict.getOrDefault<bool>("thermalNoise", true, keyType::LITERAL);
-
-    filmViscosity_ = mu;
-    filmMinGap_ = minGap;
-    lubrication_.reset(new dpd::WallLubrication);
-    lubrication_->viscosity = units_.viscosityToModel(mu);
-    lubrication_->minGap = units_.lengthToModel(minGap);
-    lubrication_->kBT = noise ? params.kBT : 0;
-    lubrication_->dt = params.timeStep;
-    searchRadius_ = max(max(range_, max(cellDistance_)), maxGap_);
-
-    // The explicit friction's stability bound, as the coupling's: m/gamma
-    // of the largest vertex area (1.5 x the mean: the shell stretches) at
-    // minGap at least 2 DPD steps
-    const scalar aMax = 1.5*params.areaTotal/max(params.numVertices, 1);
-    const scalar tau = params.vertexMass/lubrication_->maxFriction(aMax);
-    if (!filmOnFluid_ && tau < 2*params.timeStep)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'minGap' " << minGap << " m in " << dict.name()
-            << ": the film friction mu a/minGap gives m/gamma = "
-            << units_.timeToSI(tau) << " s, below 2 x the DPD time step "
-            << units_.timeToSI(params.timeStep) << " s: the explicit"
-            << " friction is unstable. Raise minGap" << exit(FatalIOError);
-    }
-    Info<< "Wall lubrication: on the "
-        << filmSideNames[filmOnFluid_ ? filmSide::fluid : filmSide::membrane]
-        << ", mu = " << mu
-        << " Pa s, minGap " << minGap
-        << " m, wall cell distances " << min(cellDistance_) << " to "
-        << max(cellDistance_) << " m, resolved part "
-        << resolvedShearNames
-           [
-               measuredResolved_ ? resolvedShear::measured : resolvedShear::assumed
-           ]
-        << ", the film where d < ";
-    if (maxGap_ > 0)
-    {
-        Info<< "maxGap " << maxGap_ << " m";
-    }
-    else
-    {
-        Info<< "d_P";
-    }
-    if (!filmOnFluid_)
-    {
-        Info<< ", thermal noise " << (noise ? "on" : "off")
-            << ", m/gamma at minGap " << tau/params.timeStep << " DPD steps";
-    }
-    Info<< nl;
+            wallDict.subDict("lubrication"),
+            spheroidWallFilmContext
+            {
+                params, mu, range_, min(cellDistance_), max(cellDistance_)
+            }
+        );
+    searchRadius_ = max(max(range_, max(cellDistance_)), film_->maxGap());
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalarList Foam::spheroidWallContact::filmSetup() const
+{
+    if (!lubricated())
+    {
+        return {0, 0, 0, min(cellDistance_), max(cellDistance_)};
+    }
+    return
+    {
+        film_->viscosity(), film_->minGap(), film_->maxGap(),
+        min(cellDistance_), max(cellDistance_)
+    };
+}
+
 
 Foam::label Foam::spheroidWallContact::filmFriction
 (
@@ -209,11 +93,11 @@ Foam::label Foam::spheroidWallContact::filmFriction
         *resolvedForce = Zero;
     }
     const bool measured = resolvedForce && measuredResolved();
-    const dpd::WallLubrication* lub = lubrication_.get();
-    if (!lub)
+    if (!lubricated())
     {
         return 0;
     }
+    const dpd::WallLubrication* lub = &film_->lubrication();
     const scalar L = units_.length();
     vertexArea_.resize(nShell);
     dpd::vertexAreas(shellTriangles_, x, vertexArea_);
@@ -282,6 +166,11 @@ Foam::vector Foam::spheroidWallContact::filmForce
     label& nFilm
 ) const
 {
+    nFilm = 0;
+    if (!lubricated())
+    {
+        return Zero;
+    }
     Eigen::VectorXd gamma;
     dpd::Points normal;
     vectorField resolved;
@@ -291,7 +180,7 @@ Foam::vector Foam::spheroidWallContact::filmForce
     dpd::Vec3 F(dpd::Vec3::Zero());
     for (label i = 0; i < nShell; ++i)
     {
-        lubrication_->addForce
+        film_->lubrication().addForce
         (
             gamma[i], normal.col(i), v.col(i), dpd::Vec3::Zero(), F
         );
