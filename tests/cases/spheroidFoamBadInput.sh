@@ -157,6 +157,40 @@ for nu in 0 -1e-06; do
         "Entry 'nu' of constant/transportProperties" "viscosity of $nu m2/s" "expected a finite value > 0"
 done
 
+# The interior viscosity: the old spheroidProperties entry names its new
+# place; transportModel spheroidMixture checks its coefficients and needs
+# the spheroid's indicator
+expectFail viscosityRatioMoved "foamDictionary -entry viscosityRatio -add 5 $sp >/dev/null" \
+    "Entry 'viscosityRatio'" "constant/spheroidProperties" "moved to constant/transportProperties" \
+    "transportModel spheroidMixture"
+tp=constant/transportProperties
+mixture() {  # mixture <coeffs>: transportModel spheroidMixture with them
+    echo "foamDictionary -entry transportModel -set spheroidMixture $tp >/dev/null;
+        foamDictionary -entry nu -remove $tp >/dev/null;
+        foamDictionary -entry spheroidMixtureCoeffs -add '{ $1 }' $tp >/dev/null"
+}
+expectFail mixtureUnknown "foamDictionary -entry transportModel -set spheroidMixtur $tp >/dev/null" \
+    "Unknown viscosityModel type spheroidMixtur" "spheroidMixture" "transportProperties"
+expectFail mixtureNoRatio "$(mixture 'nu 1e-06;')" \
+    "Entry 'viscosityRatio' not found" "transportProperties.spheroidMixtureCoeffs"
+for r in 0 -2; do
+    expectFail "mixtureRatio.$r" "$(mixture "nu 1e-06; viscosityRatio $r;")" \
+        "Entry 'viscosityRatio' = $r \[-\]" "transportProperties.spheroidMixtureCoeffs" \
+        "expected a finite value > 0"
+done
+expectFail mixtureNu0 "$(mixture 'nu 0; viscosityRatio 5;')" \
+    "Entry 'nu' = 0 \[m2/s\]" "transportProperties.spheroidMixtureCoeffs" "expected a finite value > 0"
+expectFail mixtureMisspelt "$(mixture 'nu 1e-06; viscosityRatoi 5;')" \
+    "viscosityRatoi" "spheroidMixtureCoeffs"
+expectFail mixtureNoCoeffs "foamDictionary -entry transportModel -set spheroidMixture $tp >/dev/null;
+    foamDictionary -entry nu -remove $tp >/dev/null" \
+    "Sub-dictionary 'spheroidMixtureCoeffs' not found" "transportProperties"
+expectFail mixtureTopLevelNu "$(mixture 'nu 1e-06; viscosityRatio 5;');
+    foamDictionary -entry nu -add 1e-06 $tp >/dev/null" \
+    "Entry 'nu'" "is not read" "spheroidMixtureCoeffs/nu"
+expectFail mixtureNoSpheroid "$(mixture 'nu 1e-06; viscosityRatio 5;'); rm $sp" \
+    "Entry 'transportModel' spheroidMixture" "transportProperties" "spheroidIndicator" "no spheroid"
+
 # mpirun without -parallel: two serial copies of one case are refused
 # before either writes anything
 case=$(copyTutorial spheroidBox spheroidFoamBadInput.mpirunSerial)
@@ -177,3 +211,17 @@ grep -q "The kernel width h .* reaches 2e-05 m" "$case/log.spheroidFoam" \
     && grep -q "Lagrangian spacing ds = 5.99" "$case/log.spheroidFoam" \
     || fail "coarseMesh: no warning with h = 2e-05 m and ds = 5.99e-06 m (see $case)"
 pass "coarseMesh: warning with both numbers (h = 2e-05 m, ds = 5.99e-06 m)"
+
+# spheroidMixture with a spheroid runs and writes the indicator, in [0, 1]
+# and 1 somewhere (the spheroid's inside)
+case=$(run mixtureRuns "$(mixture 'nu 1e-06; viscosityRatio 5;');
+    foamDictionary -entry endTime -set 1e-4 system/controlDict >/dev/null;
+    foamDictionary -entry writeInterval -set 1 system/controlDict >/dev/null")
+[ "$(cat "$case/rc")" = 0 ] || fail "mixtureRuns: the run failed (see $case)"
+I=$(ls "$case"/*/spheroidIndicator 2>/dev/null | tail -1)
+[ -n "$I" ] || fail "mixtureRuns: no spheroidIndicator written (see $case)"
+awk '/^internalField/ { on = 1; next } on == 1 && /^\(/ { on = 2; next }
+     on == 2 && /^\)/ { exit } on == 2 { if ($1 < 0 || $1 > 1) bad = 1; if ($1 > m) m = $1 }
+     END { exit !(!bad && m == 1) }' "$I" \
+    || fail "mixtureRuns: $I not in [0, 1] or never 1"
+pass "mixtureRuns: spheroidMixture runs; spheroidIndicator in [0, 1], 1 inside"

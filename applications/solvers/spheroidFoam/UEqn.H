@@ -30,8 +30,8 @@ License
 
 // Solve the momentum equation, with the immersed body force fB (a cell
 // source, or with bodyForceFaceFlux a face flux: createBodyForce.H) and the
-// spheroid's own terms (spheroidMomentumSource: with an interior viscosity
-// its mixture viscosity's stress)
+// spheroid's own terms (spheroidMomentumSource). An interior viscosity is
+// the transport model's (spheroidMixture), inside turbulence->divDevReff
 
 addProfiling(UEqn, "spheroidFoam::UEqn");
 
@@ -41,11 +41,7 @@ tmp<fvVectorMatrix> tUEqn
 (
     fvm::ddt(U) + fvm::div(phi, U)
   + MRF.DDt(U)
-  + (
-        spheroid.mixtureViscosity()
-      ? spheroid.divDevReff(U)
-      : turbulence->divDevReff(U)
-    )
+  + turbulence->divDevReff(U)
  ==
     fvOptions(U)
 );

@@ -67,7 +67,19 @@ mesh.setFluxRequired(p.name());
 
 singlePhaseTransportModel laminarTransport(U, phi);
 
-// OpenFOAM accepts a viscosity <= 0 (and then diverges): refuse it here
+autoPtr<incompressible::turbulenceModel> turbulence
+(
+    incompressible::turbulenceModel::New(U, phi, laminarTransport)
+);
+
+#include "createMRF.H"
+#include "createFvOptions.H"
+
+#include "createBodyForce.H"
+#include "createSpheroid.H"
+
+// OpenFOAM accepts a viscosity <= 0 (and then diverges): refuse it here,
+// after the spheroid (spheroidMixture's nu needs its indicator)
 {
     const scalar nuMin = gMin(laminarTransport.nu()().primitiveField());
     if (!(nuMin > 0) || !std::isfinite(nuMin))
@@ -80,14 +92,3 @@ singlePhaseTransportModel laminarTransport(U, phi);
             << exit(FatalIOError);
     }
 }
-
-autoPtr<incompressible::turbulenceModel> turbulence
-(
-    incompressible::turbulenceModel::New(U, phi, laminarTransport)
-);
-
-#include "createMRF.H"
-#include "createFvOptions.H"
-
-#include "createBodyForce.H"
-#include "createSpheroid.H"

@@ -27,9 +27,7 @@ License
 
 // The immersed DPD spheroid (none without constant/spheroidProperties) and
 // its terms of the momentum equation: the spread force in fB, an implicit
-// drag, the wall film, the mixture viscosity (spheroidMomentumSource)
+// drag, the wall film and, for transportModel spheroidMixture, the interior
+// indicator that model's nu follows (spheroidMomentumSource)
 
-spheroidMomentumSource spheroid
-(
-    runTime, mesh, *turbulence, laminarTransport.nu()()
-);
+spheroidMomentumSource spheroid(runTime, mesh, laminarTransport);

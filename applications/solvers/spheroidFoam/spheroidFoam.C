@@ -51,8 +51,10 @@ Description
     spheroid over the step with u^n held and spreads the impulse its
     particles gave back (the noSlip, ibm or frictional coupling,
     src/spheroidCoupling).
-    With a viscosityRatio != 1 the viscous term uses the mixture viscosity
-    nu = nu_o (1 + (ratio - 1) I) of the spheroid's indicator I (laminar).
+    An interior viscosity is a viscosity model, transportModel
+    spheroidMixture in constant/transportProperties: the mixture
+    nu = nu_o (1 + (lambda - 1) I) of the spheroid's indicator I, which
+    the turbulence model's (laminar: Stokes) divDevReff takes.
 
     At the end the CPU time per fluid step of the pressure-velocity
     solution, the interpolation, the spreading and the DPD sub-steps is

@@ -26,8 +26,9 @@ License
 \*---------------------------------------------------------------------------*/
 
 // The body force of this time step: the uniform part, plus the spheroid's
-// (which advances the spheroid over the step with U = u^n held)
+// (which advances the spheroid over the step with U = u^n held and updates
+// the interior indicator of transportModel spheroidMixture)
 fB.primitiveFieldRef() = uniformBodyForce.value();
 fB.correctBoundaryConditions();
 
-spheroid.correct(U, fB, laminarTransport.nu()());
+spheroid.correct(U, fB);

@@ -50,6 +50,7 @@ namespace Foam
 namespace
 {
     // Top-level entries of constant/spheroidProperties read here
+    // (viscosityRatio: only to say where it moved)
     const Foam::wordList immersedEntries
     ({
         "centre", "velocity", "kernel", "coupling", "wall", "viscosityRatio"
@@ -87,16 +88,34 @@ void Foam::immersedSpheroid::readControls()
     }
     rho_ = getInRange(transport, "rho", 0, 1e5, true, false, "kg/m^3");
 
-    // nu [m2/s] of a Newtonian fluid: the frictional coupling's fluid-side
-    // bound (fluidDrag); other viscosity models use the inertial bound
+    // nu [m2/s] of a Newtonian fluid (of spheroidMixture: the outer one):
+    // the frictional coupling's fluid-side bound (fluidDrag), the wall
+    // film's mu; other viscosity models use the inertial bound
     nu_ = 0;
-    if (transport.get<word>("transportModel") == "Newtonian")
+    const word transportModel(transport.get<word>("transportModel"));
+    if (transportModel == "Newtonian")
     {
         nu_ = dimensionedScalar("nu", dimViscosity, transport).value();
     }
+    else if (transportModel == "spheroidMixture")
+    {
+        nu_ = dimensionedScalar
+        (
+            "nu", dimViscosity, transport.subDict(transportModel + "Coeffs")
+        ).value();
+    }
 
     const dictionary& dict = props_.dict();
-    viscosityRatio_ = getPositiveOrDefault(dict, "viscosityRatio", 1, "");
+    if (dict.found("viscosityRatio", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'viscosityRatio' of dictionary " << dict.name()
+            << " has moved to constant/transportProperties: transportModel"
+            << " spheroidMixture; spheroidMixtureCoeffs { nu <outer nu [m2/s]>;"
+            << " viscosityRatio <nu_i/nu_o>; } (remove it here; Newtonian"
+            << " for a ratio of 1)"
+            << exit(FatalIOError);
+    }
 
     // The DPD step: deltaT/nSub, below the stable step
     deltaT_ = runTime_.deltaTValue();
@@ -308,7 +327,6 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
     deltaT_(0),
     nSub_(1),
     params_(),
-    viscosityRatio_(1),
     reference_(),
     active_(false),
     lastStep_(0),

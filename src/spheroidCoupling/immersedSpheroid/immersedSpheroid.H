@@ -95,7 +95,6 @@ Usage
         strength    1e-9;           // [N]
         lubrication { actsOn fluid; }   // optional: the sub-grid film
     }
-    viscosityRatio  1;              // nu_inside/nu (1 = off)
     \endverbatim
     \table
         Property  | Description                             | Required | Default
@@ -105,9 +104,10 @@ Usage
         coupling  | sub-dictionary: spheroidCoupling         | no  | noSlip
         coupling/nSubSteps | DPD sub-steps per fluid step    | no  | ceil(deltaT/dt_stable)
         wall      | sub-dictionary: spheroidWallContact     | no  | no contact
-        viscosityRatio | inner/outer kinematic viscosity (laminar) | no | 1
     \endtable
-    constant/transportProperties: \c rho [kg/m3] is required.
+    constant/transportProperties: \c rho [kg/m3] is required; an interior
+    viscosity is its transportModel spheroidMixture (the old entry
+    viscosityRatio here is refused, naming that place).
     controlDict: deltaT is the fluid step, constant during the run.
 
 SourceFiles
@@ -168,9 +168,6 @@ class immersedSpheroid
 
         //- Model parameters, time step deltaT/nSub
         dpd::ModelParameters params_;
-
-        //- Inner/outer viscosity ratio (1: off)
-        scalar viscosityRatio_;
 
         //- The reference shell, placed at the centre (model units)
         dpd::TriMesh reference_;
@@ -342,12 +339,6 @@ public:
         const dpd::SpheroidModel& model() const
         {
             return *model_;
-        }
-
-        //- Inner/outer viscosity ratio (1: off)
-        scalar viscosityRatio() const
-        {
-            return viscosityRatio_;
         }
 
         //- Advance the spheroid over the fluid step and add its force to

@@ -26,8 +26,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "spheroidMomentumSource.H"
+#include "spheroidMixture.H"
 #include "fvm.H"
-#include "fvc.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -62,15 +62,14 @@ Foam::spheroidMomentumSource::spheroidMomentumSource
 (
     Time& runTime,
     const fvMesh& mesh,
-    const dictionary& turbulenceProperties,
-    const volScalarField& nu
+    const dictionary& transportProperties
 )
 :
     spheroid_(immersedSpheroid::New(runTime, mesh))
 {
     if (!spheroid_)
     {
-        return;
+        return;     // spheroidMixture then stops: it finds no indicator
     }
 
     if (spheroid_->implicitDrag())
@@ -109,39 +108,24 @@ Foam::spheroidMomentumSource::spheroidMomentumSource
             << " vertices near the walls" << nl << endl;
     }
 
-    if (spheroid_->viscosityRatio() != 1)
+    // The indicator from which the viscosity model computes the mixture's
+    // nu: updated in correct(), before this step's momentum equations
+    const word transportModel(transportProperties.get<word>("transportModel"));
+    if (transportModel == viscosityModels::spheroidMixture::typeName)
     {
-        const word simType(turbulenceProperties.get<word>("simulationType"));
-        if (simType != "laminar")
-        {
-            FatalIOErrorInFunction(turbulenceProperties)
-                << "viscosityRatio " << spheroid_->viscosityRatio() << " of"
-                << " constant/spheroidProperties needs simulationType laminar"
-                << " (" << turbulenceProperties.name() << " has " << simType
-                << ")" << exit(FatalIOError);
-        }
         indicator_.reset
         (
             newSpheroidField
             (
-                mesh, "spheroidIndicator", dimless, IOobject::AUTO_WRITE
+                mesh,
+                viscosityModels::spheroidMixture::indicatorName,
+                dimless,
+                IOobject::AUTO_WRITE
             )
         );
-        nuMix_.reset
-        (
-            new volScalarField
-            (
-                IOobject
-                (
-                    "nuMix", runTime.timeName(), mesh,
-                    IOobject::NO_READ, IOobject::NO_WRITE
-                ),
-                nu
-            )
-        );
-        Info<< "Interior viscosity: nu_i/nu_o = "
-            << spheroid_->viscosityRatio()
-            << " through the indicator field spheroidIndicator" << nl << endl;
+        Info<< "Interior viscosity (transportModel " << transportModel
+            << "): through the indicator field " << indicator_().name()
+            << nl << endl;
     }
 }
 
@@ -151,8 +135,7 @@ Foam::spheroidMomentumSource::spheroidMomentumSource
 void Foam::spheroidMomentumSource::correct
 (
     const volVectorField& U,
-    volVectorField& fB,
-    const volScalarField& nu
+    volVectorField& fB
 )
 {
     if (!spheroid_)
@@ -171,23 +154,10 @@ void Foam::spheroidMomentumSource::correct
             U, wallFilmCoeff_.ref(), wallFilmSource_.ref()
         );
     }
-    if (nuMix_)
+    if (indicator_)
     {
         spheroid_->indicator(indicator_.ref());
-        nuMix_.ref() =
-            nu*(1 + (spheroid_->viscosityRatio() - 1)*indicator_());
     }
-}
-
-
-Foam::tmp<Foam::fvVectorMatrix>
-Foam::spheroidMomentumSource::divDevReff(volVectorField& U) const
-{
-    return
-    (
-        - fvc::div(nuMix_()*dev2(T(fvc::grad(U))))
-        - fvm::laplacian(nuMix_(), U)
-    );
 }
 
 

@@ -31,17 +31,17 @@ Description
     The immersed spheroid's terms of the momentum equation, as one object
     the way an fvOption adds its Su + fvm::Sp: the spread coupling force in
     the body force fB, the implicit part of a fluid-side drag
-    beta (U - U^n), the wall film's sink beta_w U - S_w and, with a
-    viscosityRatio != 1, the viscous stress of the mixture viscosity
-    nu = nu_o (1 + (ratio - 1) I), I the spheroid's indicator (laminar).
+    beta (U - U^n), the wall film's sink beta_w U - S_w and, with
+    transportModel spheroidMixture in constant/transportProperties, the
+    spheroid's interior indicator I (the field spheroidIndicator) from
+    which that viscosity model computes nu = nu_o (1 + (lambda - 1) I).
     Without constant/spheroidProperties it holds nothing and adds nothing.
 
 Usage
     \verbatim
-    spheroidMomentumSource spheroid(runTime, mesh, *turbulence, nu);
-    spheroid.correct(U, fB, nu);                 // before the PIMPLE loop
-    ... + (spheroid.mixtureViscosity() ? spheroid.divDevReff(U)
-                                       : turbulence->divDevReff(U))
+    spheroidMomentumSource spheroid(runTime, mesh, laminarTransport);
+    spheroid.correct(U, fB);                     // before the PIMPLE loop
+    ... + turbulence->divDevReff(U)              // nu of the new indicator
     spheroid.addSup(UEqn);
     \endverbatim
 
@@ -79,23 +79,20 @@ class spheroidMomentumSource
         autoPtr<volScalarField> wallFilmCoeff_;
         autoPtr<volVectorField> wallFilmSource_;
 
-        //- Indicator of the interior and mixture viscosity [m2/s]
+        //- Indicator of the interior (transportModel spheroidMixture)
         autoPtr<volScalarField> indicator_;
-        autoPtr<volScalarField> nuMix_;
 
 
 public:
 
     // Constructors
 
-        //- From the case; turbulenceProperties (its simulationType) and
-        //  the outer fluid's viscosity nu [m2/s]
+        //- From the case; transportProperties (its transportModel)
         spheroidMomentumSource
         (
             Time& runTime,
             const fvMesh& mesh,
-            const dictionary& turbulenceProperties,
-            const volScalarField& nu
+            const dictionary& transportProperties
         );
 
         //- No copy construct
@@ -111,24 +108,9 @@ public:
         }
 
         //- Advance the spheroid over the fluid step (U = u^n held), add
-        //  its force to fB [m/s2] and update the drag, film and mixture
-        //  viscosity of this step; nu the outer viscosity [m2/s]
-        void correct
-        (
-            const volVectorField& U,
-            volVectorField& fB,
-            const volScalarField& nu
-        );
-
-        //- Does the viscous term take the mixture viscosity?
-        bool mixtureViscosity() const
-        {
-            return nuMix_.valid();
-        }
-
-        //- The laminar stress of the mixture viscosity (the form of the
-        //  laminar Stokes model's divDevReff with nu variable)
-        tmp<fvVectorMatrix> divDevReff(volVectorField& U) const;
+        //  its force to fB [m/s2] and update the drag, film and interior
+        //  indicator of this step
+        void correct(const volVectorField& U, volVectorField& fB);
 
         //- Add the implicit drag and the wall film to UEqn
         void addSup(fvVectorMatrix& UEqn) const;
