@@ -1,7 +1,7 @@
 // The DPD pair forces of one row of the spheroid's core pair list
 // (verletList.h), with the penalty of paper eq. 6 on vertex rows: the hot
-// loop of SpheroidModel::pairForces (spheroidModel.cpp), which filters each
-// row to its pairs within rc and hands them here.
+// loop of SpheroidModel::pairForces (spheroidModelStep.cpp), which filters
+// each row to its pairs within rc and hands them here.
 //
 // Pair force on i (on j its negative), Groot & Warren 1997 with the paper's
 // eq. 2 conservative part, x_ij = x_i - x_j, r = |x_ij|, w = 1 - r/rc:

@@ -34,7 +34,8 @@
 //     two edges (or triangles) at a time in SSE2 lanes (simdPack.h).
 //
 // SourceFiles
-//     spheroidModel.cpp
+//     spheroidModel.cpp (set-up), spheroidModelStep.cpp (step, forces),
+//     spheroidModelState.cpp (restart, finiteness, observables)
 #ifndef DPDCORE_SPHEROIDMODEL_H
 #define DPDCORE_SPHEROIDMODEL_H
 
