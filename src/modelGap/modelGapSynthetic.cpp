@@ -7,7 +7,8 @@
 //   modelGapSynthetic run <data.dat> [options]
 //   modelGapSynthetic hidden <effect|none> [options]   generate + run +
 //       check: exit 0 if the hidden effect is named (none: nothing named)
-//       and the gap shrinks by at least half
+//       and the gap shrinks by at least half; with -expect ambiguous, if
+//       the round is ambiguous between the hidden effect and another
 //   modelGapSynthetic degrade <spheroid.dat> <data.dat> [options]   a
 //       spheroidFoam run's postProcessing/spheroid/<t>/spheroid.dat made
 //       into "measured" data as generate does (noise, clock offset; the
@@ -22,6 +23,7 @@
 //       (lines "DECOMPOSE ...": RMSE of the mean strain, the segments and
 //       all columns at each one's best clock offset; workflow.h)
 // Options: -seed N (model seed of the data, default 11), -noise f (2e-2),
+//   -strength s (1: the hidden effect at s x its nominal strength),
 //   -offset s (4e-3), -dataVertices N (642), -modelVertices N (162),
 //   -threads N (2), -rounds N (1), -report <dir> (write the report there)
 //
@@ -33,6 +35,7 @@
 // -maxEvaluations N (40: runs of the coarse surrogate per fit).
 
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -52,14 +55,26 @@ using namespace modelGap;
 
 namespace {
 
-// The hidden effects at a realistic strength (the catalogue's nominal)
-bool hiddenVariant(const std::string& effect, ModelVariant& v) {
+// The hidden effect at strength s: each parameter at s times its
+// catalogue's nominal value (s = 1: the nominal strength; for a factor
+// such as bending rigidity x 10, s = 2.5 gives x 25). False for an unknown
+// effect or a value outside the candidate's bounds (it could not be fitted).
+bool hiddenVariant(const std::string& effect, ModelVariant& v, double s = 1) {
   if (effect == "none") return true;
   for (const Effect& e : defaultCatalogue())
     if (e.name == effect && !e.parameters.empty() && !e.needsCore) {
-      for (const FreeParameter& p : e.parameters) p.set(v, p.nominal);
+      for (const FreeParameter& p : e.parameters) {
+        const double x = s == 1 ? p.nominal : s * p.nominal;
+        if (!(x >= p.lower && x <= p.upper) || !(s >= 0)) {
+          std::cerr << "strength " << s << " gives " << p.name << " = " << x << ", outside its bounds ("
+                    << p.lower << " " << p.upper << ")\n";
+          return false;
+        }
+        p.set(v, x);
+      }
       return true;
     }
+  std::cerr << "unknown hidden effect " << effect << "\n";
   return false;
 }
 
@@ -94,10 +109,7 @@ Rmse rmseOf(const Observations& obs, const Series& m, double maxOffset) {
 // correction, (e) the coarse model as given (the effect's own size).
 int decompose(const std::string& what, std::map<std::string, std::string>& o) {
   ModelVariant v;
-  if (!hiddenVariant(what, v)) {
-    std::cerr << "unknown hidden effect " << what << "\n";
-    return 2;
-  }
+  if (!hiddenVariant(what, v, std::stod(o["strength"]))) return 2;
   const std::uint64_t seed = std::stoull(o["seed"]);
   SyntheticOptions so;
   so.noiseFraction = std::stod(o["noise"]);
@@ -194,7 +206,8 @@ int main(int argc, char** argv) {
                                           {"rounds", "1"},         {"report", ""},
                                           {"modelErrorVertices", "642"}, {"fineEvaluations", "12"},
                                           {"maxEvaluations", "40"},
-                                          {"positionNoise", "2e-6"}};
+                                          {"positionNoise", "2e-6"}, {"strength", "1"},
+                                          {"expect", "named"}};
   int a = 3;
   std::string out;
   if (mode == "generate" || mode == "degrade") {
@@ -210,6 +223,10 @@ int main(int argc, char** argv) {
     }
     o[k.substr(1)] = argv[++a];
   }
+  if (o["expect"] != "named" && o["expect"] != "ambiguous") {
+    std::cerr << "-expect " << o["expect"] << ": expected named or ambiguous\n";
+    return 2;
+  }
   try {
     if (mode == "decompose") return decompose(what, o);
     if (mode == "degrade") return degrade(what, out, o);
@@ -218,10 +235,7 @@ int main(int argc, char** argv) {
     const std::uint64_t seed = std::stoull(o["seed"]);
     if (mode == "generate" || mode == "hidden") {
       ModelVariant v;
-      if (!hiddenVariant(what, v)) {
-        std::cerr << "unknown hidden effect " << what << "\n";
-        return 2;
-      }
+      if (!hiddenVariant(what, v, std::stod(o["strength"]))) return 2;
       SyntheticOptions so;
       so.noiseFraction = std::stod(o["noise"]);
       so.clockOffset = std::stod(o["offset"]);
@@ -267,7 +281,9 @@ int main(int argc, char** argv) {
     // the RMSE of a perfect model is the noise, not 0. The plain RMSE is
     // printed alongside.
     const RoundResult& r0 = r.rounds.front();
-    const std::string named = r0.named >= 0 ? r0.ranking[r0.named].effect.name : "none";
+    const std::string named = r0.named >= 0          ? r0.ranking[r0.named].effect.name
+                              : r0.ambiguous.empty() ? "none"
+                                                     : "ambiguous";
     auto excess = [&](const std::vector<WindowStats>& w) {
       double s = 0;
       int n = 0;
@@ -281,10 +297,15 @@ int main(int argc, char** argv) {
     };
     const double before = excess(r0.gapOriginal), after = excess(r0.gapAfter);
     const double rb = overallRmse(r0.gapOriginal), ra = overallRmse(r0.gapAfter);
-    std::cout << "RESULT hidden " << what << " seed " << seed << " named " << named
+    std::string between;
+    for (const std::string& n : r0.ambiguous) between += (between.empty() ? "" : ",") + n;
+    std::cout << "RESULT hidden " << what << " strength " << o["strength"] << " seed " << seed
+              << " named " << named << (between.empty() ? "" : " between " + between)
               << " gap beyond the known noise " << before << " -> " << after << " ratio "
               << (before > 0 ? after / before : 0) << "; RMSE " << rb << " -> " << ra << " ratio "
               << (rb > 0 ? ra / rb : 0) << "\n";
+    if (o["expect"] == "ambiguous")  // the hidden effect among those tied
+      return std::find(r0.ambiguous.begin(), r0.ambiguous.end(), what) != r0.ambiguous.end() ? 0 : 1;
     if (named != what) return 1;
     if (what != "none" && !(after <= 0.5 * before)) return 1;
     return 0;

@@ -58,7 +58,9 @@ void writeReport(const std::string& dir, const Observations& obs, const Workflow
   for (size_t c = 0; c < obs.names.size() && c < 3; ++c)
     md << obs.names[c] << " " << fmt(obs.sigma[c]) << (obs.sigmaEstimated[c] ? " (est.)" : "") << "; ";
   md << "...\n\nDecision rule: dBIC = BIC(recalibrated) - BIC(candidate) > " << opt.bicThreshold
-     << " (\"very strong\", Kass & Raftery 1995) and a significant gap (z > 3) in some phase.\n";
+     << " (\"very strong\", Kass & Raftery 1995) and a significant gap (z > 3) in some phase; "
+        "a candidate within " << opt.bicThreshold << " of another makes the round ambiguous "
+        "(none named).\n";
   if (opt.modelErrorVertices > 0)
     md << "\nShells: every fit searches on the coarse shell plus the discretisation correction "
           "(RMS on " << obs.names[0] << " " << fmt(r.sigmaModel.empty() ? 0.0 : r.sigmaModel[0])
@@ -146,6 +148,11 @@ void writeReport(const std::string& dir, const Observations& obs, const Workflow
   if (r.named.empty()) md << "none";
   for (const std::string& n : r.named) md << n << " ";
   md << "\n";
+  if (!r.rounds.empty() && !r.rounds.back().ambiguous.empty()) {
+    md << "\nAmbiguous (the data cannot tell them apart): ";
+    for (const std::string& n : r.rounds.back().ambiguous) md << n << " ";
+    md << "\n";
+  }
 }
 
 }  // namespace modelGap

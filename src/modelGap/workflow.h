@@ -10,9 +10,10 @@
 // minus its cost in parameters. The best candidate is named when
 // dBIC > bicThreshold (default 10: "very strong" evidence on Kass & Raftery's
 // 1995 scale, a likelihood ratio of ~150), AND the recalibrated model's gap
-// is significant somewhere (gapAnalysis.h: z > 3 in a phase); otherwise
-// "no significant missing effect". The runner-up and its distance are
-// reported. AIC is reported alongside.
+// is significant somewhere (gapAnalysis.h: z > 3 in a phase), AND no other
+// candidate is within bicThreshold of it (else "ambiguous between A and B",
+// none named); otherwise "no significant missing effect" (decision.h). The
+// runner-up and its distance are reported. AIC is reported alongside.
 // Overdispersion: when even the best-fitting model (calibrated or any
 // candidate) has chi2/dof = c > 1, every chi2 is divided by c before the
 // scores (quasi-likelihood QBIC, fit.h): the residual is then not only the
@@ -137,6 +138,7 @@ struct RoundResult {
   double correlationTime = 1;          // tau of the best model's residual (gapAnalysis.h)
   std::vector<CandidateResult> ranking;  // best first; failed/unavailable last
   int named = -1;                      // index in ranking, -1 = none
+  std::vector<std::string> ambiguous;  // tied with the best, none named (decision.h)
   std::string verdict;
   bool gapSignificant = false;
   std::vector<Phase> phases;           // data clock (calibrated offset)

@@ -2,7 +2,8 @@
 # proof on hidden effects (LABELS hidden: minutes, below).
 add_executable(modelGapTests
   modelGapDataTableTest.cpp modelGapSeriesTest.cpp modelGapFitTest.cpp
-  modelGapEffectsTest.cpp modelGapWorkflowTest.cpp modelGapFlowDataTest.cpp)
+  modelGapEffectsTest.cpp modelGapWorkflowTest.cpp modelGapFlowDataTest.cpp
+  modelGapDecisionTest.cpp)
 target_link_libraries(modelGapTests PRIVATE modelGap GTest::gtest_main)
 target_compile_definitions(modelGapTests PRIVATE
   MODELGAP_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}")
@@ -36,3 +37,13 @@ foreach(case membraneViscosity:11:0.02:1282 prestress:13:0.02:1282
   set_tests_properties(modelGapHidden.${effect}.seed${seed} PROPERTIES
     LABELS "hidden" TIMEOUT 600 PROCESSORS 2)
 endforeach()
+
+# A weak effect the data cannot tell from another: prestress at 0.4 x its
+# nominal strength is as well explained by a stiffer bending (their dBIC
+# within the threshold), so the workflow must say "ambiguous" between them
+# and name neither (decision.h).
+add_test(NAME modelGapHidden.prestress.x0.4.ambiguous
+         COMMAND modelGapSynthetic hidden prestress -strength 0.4 -expect ambiguous -seed 13
+                 -noise 0.02 -dataVertices 1282 -threads 2 -maxEvaluations 24 -fineEvaluations 8)
+set_tests_properties(modelGapHidden.prestress.x0.4.ambiguous PROPERTIES
+  LABELS "hidden" TIMEOUT 600 PROCESSORS 2)

@@ -1,0 +1,224 @@
+// The fits of the discrepancy workflow's candidates (candidateFit.h).
+#include "candidateFit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+#include "series.h"
+#include "spheroidDat.h"
+
+namespace modelGap {
+namespace detail {
+
+double roundTimeStep(const CompressionSetup& setup, const ModelVariant& base,
+                     const std::vector<FreeParameter>& cal, const std::vector<Effect>& cat) {
+  double dt = stableTimeStep(setup, base);
+  auto corners = [&](std::vector<FreeParameter> ps) {
+    for (const FreeParameter& p : ps)
+      for (double x : {p.lower, p.upper}) {
+        ModelVariant v = base;
+        p.set(v, x);
+        try {
+          dt = std::min(dt, stableTimeStep(setup, v));
+        } catch (const std::exception&) {
+          // a corner that cannot be built is reported by its own fit
+        }
+      }
+  };
+  corners(cal);
+  for (const Effect& e : cat) corners(e.parameters);
+  return dt;
+}
+
+// The discretisation correction at a variant (workflow.h): d = m_fine -
+// m_coarse on the coarse run's time base.
+Series correctionAt(const CompressionSetup& coarse, const CompressionSetup& fine,
+                    const ModelVariant& v) {
+  const Series sc = simulateCompression(coarse, v);
+  const Series sf = simulateCompression(fine, v);
+  Series d = sc;
+  for (size_t c = 0; c < sc.names.size(); ++c) {
+    const std::vector<double> yf = resample(sf.time, sf.values[sf.find(sc.names[c])], sc.time);
+    for (size_t i = 0; i < sc.time.size(); ++i) d.values[c][i] = yf[i] - sc.values[c][i];
+  }
+  return d;
+}
+
+// A fit on the two shells (workflow.h): the coarse shell + the correction
+// at the start point is the optimiser's surrogate (fitOptions
+// maxEvaluations runs); from its optimum the FINE shell itself is fitted
+// (fineEvaluations runs, a smaller first step), and its chi2, offset and
+// series are the result: every model is scored on the fine shell. The
+// uncertainties are those of the surrogate with the correction updated at
+// the result. `corr` is the correction at the start on entry, at the
+// result on return. Without a correction: the plain fit on `coarse`.
+FitResult correctedFit(const Observations& obs, const Shells& sh,
+                       const std::vector<FreeParameter>& params, const std::vector<double>& start,
+                       const ModelVariant& base, const FitOptions& fo, int fineEvaluations,
+                       Series& corr) {
+  auto surrogate = [&sh](const Series* d) -> ModelFunction {
+    const CompressionSetup* cs = &sh.coarse;
+    return [cs, d](const ModelVariant& v) { return applyCorrection(simulateCompression(*cs, v), d); };
+  };
+  if (!sh.corrected) return fitParameters(obs, surrogate(nullptr), params, start, base, fo);
+  FitOptions f1 = fo;
+  f1.uncertainties = false;  // at the final correction, below
+  FitResult r = fitParameters(obs, surrogate(&corr), params, start, base, f1);
+  if (!r.ok) return r;
+  const CompressionSetup* fs = &sh.fine;
+  const ModelFunction fine = [fs](const ModelVariant& v) { return simulateCompression(*fs, v); };
+  FitOptions f2 = fo;
+  f2.uncertainties = false;
+  f2.maxEvaluations = params.empty() ? 0 : fineEvaluations;
+  f2.initialStep = fo.fineInitialStep;
+  // The fine stage starts from the surrogate's optimum unless the fine shell
+  // is worse there than at the start (where the surrogate IS the fine shell:
+  // the correction was computed there), so that a candidate never scores
+  // worse than the model it extends
+  std::vector<double> fineStart = r.values;
+  int extra = 0;
+  if (!params.empty() && f2.maxEvaluations > 0) {
+    const Evaluation a = evaluate(obs, fine, params, r.values, base, fo.maxOffset);
+    ++extra;
+    if (!a.ok || r.startChi2 < a.chi2) fineStart = start;
+  }
+  const FitResult rf = fitParameters(obs, fine, params, fineStart, base, f2);
+  if (!rf.ok) {
+    r.ok = false;
+    r.message = "the fine shell at the surrogate's fit: " + rf.message;
+    return r;
+  }
+  const int evaluations = r.evaluations + rf.evaluations + extra;
+  const int failed = r.failedEvaluations + rf.failedEvaluations;
+  r = rf;
+  r.evaluations = evaluations, r.failedEvaluations = failed;
+  r.sigmas.assign(params.size(), std::numeric_limits<double>::infinity());
+  ModelVariant v = base;
+  for (size_t k = 0; k < params.size(); ++k) params[k].set(v, r.values[k]);
+  try {
+    corr = correctionAt(sh.coarse, sh.fine, v);
+  } catch (const std::exception& ex) {
+    return r;  // no uncertainties
+  }
+  r.evaluations += 2;
+  if (fo.uncertainties) fitUncertainties(obs, surrogate(&corr), params, base, fo, r);
+  return r;
+}
+
+// Residual-signature correlation (workflow.h)
+double signatureCorrelation(const Observations& obs, const Series& base, const Series& nominal,
+                            double offset) {
+  const auto mb = modelAtData(obs, base, offset);
+  const auto mn = modelAtData(obs, nominal, offset);
+  std::vector<double> r, s;
+  for (size_t c = 0; c < obs.names.size(); ++c)
+    for (size_t i = 0; i < obs.time.size(); ++i) {
+      r.push_back((obs.values[c][i] - mb[c][i]) / obs.sigma[c]);
+      s.push_back((mn[c][i] - mb[c][i]) / obs.sigma[c]);
+    }
+  return correlation(r, s);
+}
+
+CandidateResult runCandidate(const Observations& obs, const Shells& shells,
+                             const ModelVariant& base, const std::vector<FreeParameter>& cal,
+                             const std::vector<double>& calValues, const Effect& e,
+                             const FitResult& calibrated, const FitOptions& fo,
+                             const Series& calibratedCorrection, int fineEvaluations,
+                             const WorkflowOptions& opt) {
+  const CompressionSetup& setup = shells.coarse;
+  CandidateResult c;
+  c.effect = e;
+  c.parameters = cal;
+  for (const FreeParameter& p : e.parameters) c.parameters.push_back(p);
+  c.k = static_cast<int>(c.parameters.size()) + 1;
+  if (e.type == "fluidForces") {
+    c.k = 1;  // the flow case as it is, offset only
+    if (e.caseDir.empty()) {
+      c.status = "unavailable";
+      c.message = "no flow case given (entry case): the coupled solver spheroidFoam runs it";
+      return c;
+    }
+    const std::string dat = e.caseDir + "/postProcessing/spheroid/0/spheroid.dat";
+    if (!e.command.empty() && opt.runFlowCase) {
+      if (!opt.runFlowCase(e.caseDir, e.command)) {
+        c.status = "failed";
+        c.message = "the flow case failed: '" + e.command + "' in " + e.caseDir +
+                    " (see its log.modelGap)";
+        return c;
+      }
+    }
+    try {
+      const Series s = readSpheroidDat(dat);
+      const Evaluation ev = evaluate(obs, [&](const ModelVariant&) { return s; }, {}, {}, base,
+                                     fo.maxOffset);
+      if (!ev.ok) throw std::runtime_error(ev.message);
+      c.fit.ok = true;
+      c.fit.chi2 = ev.chi2;
+      c.fit.offset = ev.offset;
+      c.fit.series = ev.series;
+      c.fit.evaluations = 1;
+      c.status = "ok";
+      c.signatureCorrelation = signatureCorrelation(obs, calibrated.series, s, calibrated.offset);
+    } catch (const std::exception& ex) {
+      c.status = e.command.empty() ? "unavailable" : "failed";
+      c.message = std::string("flow case result not readable: ") + ex.what();
+    }
+    return c;
+  }
+  if (e.needsCore && !setup.physical.hasCore) {
+    c.status = "unavailable";
+    c.message = "the model has no core (core { enabled true; } is needed for this effect)";
+    return c;
+  }
+  // This candidate's own fixed step (the smallest stable one over its bounds)
+  Shells own = shells;
+  own.coarse.timeStep = roundTimeStep(shells.coarse, base, cal, {e});
+  if (own.corrected) own.fine.timeStep = roundTimeStep(shells.fine, base, cal, {e});
+  // The correction at the start of the fit (the recalibrated model, effect
+  // off), with this candidate's steps
+  c.correction = calibratedCorrection;
+  if (own.corrected) {
+    ModelVariant v0 = base;
+    for (size_t k = 0; k < cal.size(); ++k) cal[k].set(v0, calValues[k]);
+    try {
+      c.correction = correctionAt(own.coarse, own.fine, v0);
+    } catch (const std::exception& ex) {
+      c.status = "failed";
+      c.message = std::string("the correction run failed: ") + ex.what();
+      return c;
+    }
+  }
+  const Series* corr = own.corrected ? &c.correction : nullptr;
+  const ModelFunction model = [&own, corr](const ModelVariant& v) {
+    return applyCorrection(simulateCompression(own.coarse, v), corr);
+  };
+  // The effect at its nominal strength: its signature, and the second of
+  // two starting points of the fit (the better one is used), so that a
+  // strong effect is not missed by a local search from "off"
+  std::vector<double> start = calValues, nominal = calValues;
+  for (const FreeParameter& p : e.parameters) start.push_back(p.initial), nominal.push_back(p.nominal);
+  const Evaluation en = evaluate(obs, model, c.parameters, nominal, base, fo.maxOffset);
+  if (en.ok && en.chi2 < calibrated.chi2) start = nominal;
+  c.fit = correctedFit(obs, own, c.parameters, start, base, fo, fineEvaluations, c.correction);
+  if (!c.fit.ok) {
+    c.status = "failed";
+    c.message = c.fit.message;
+    return c;
+  }
+  c.status = "ok";
+  if (c.fit.failedEvaluations > 0) {
+    std::ostringstream m;
+    m << c.fit.failedEvaluations << " of " << c.fit.evaluations << " runs failed";
+    c.message = m.str();
+  }
+  if (en.ok) c.signatureCorrelation = signatureCorrelation(obs, calibrated.series, en.series, calibrated.offset);
+  return c;
+}
+
+}  // namespace detail
+}  // namespace modelGap
