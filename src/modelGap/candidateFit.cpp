@@ -197,13 +197,27 @@ CandidateResult runCandidate(const Observations& obs, const Shells& shells,
   const ModelFunction model = [&own, corr](const ModelVariant& v) {
     return applyCorrection(simulateCompression(own.coarse, v), corr);
   };
-  // The effect at its nominal strength: its signature, and the second of
-  // two starting points of the fit (the better one is used), so that a
-  // strong effect is not missed by a local search from "off"
+  // The effect at its nominal strength: its signature, and a starting
+  // point of the fit. The fit starts from the best of the effect off and
+  // the effect at 0.4, 1 and 2.5 x its nominal value (those within its
+  // bounds), so that neither a weak nor a strong effect is missed by a
+  // local search from one point (multi-start over the strength range)
   std::vector<double> start = calValues, nominal = calValues;
   for (const FreeParameter& p : e.parameters) start.push_back(p.initial), nominal.push_back(p.nominal);
   const Evaluation en = evaluate(obs, model, c.parameters, nominal, base, fo.maxOffset);
-  if (en.ok && en.chi2 < calibrated.chi2) start = nominal;
+  double best = calibrated.chi2;
+  if (en.ok && en.chi2 < best) start = nominal, best = en.chi2;
+  for (const double s : {0.4, 2.5}) {
+    std::vector<double> x = calValues;
+    bool inside = true;
+    for (const FreeParameter& p : e.parameters) {
+      x.push_back(s * p.nominal);
+      inside = inside && x.back() >= p.lower && x.back() <= p.upper;
+    }
+    if (!inside) continue;
+    const Evaluation ex = evaluate(obs, model, c.parameters, x, base, fo.maxOffset);
+    if (ex.ok && ex.chi2 < best) start = x, best = ex.chi2;
+  }
   c.fit = correctedFit(obs, own, c.parameters, start, base, fo, fineEvaluations, c.correction);
   if (!c.fit.ok) {
     c.status = "failed";

@@ -31,8 +31,9 @@
 // change. The limit (tutorials/modelGap/README.md): an effect no larger
 // than the fine shell's own discretisation error is not separated from it.
 //
-// Each candidate's fit starts from the better of two points: the effect
-// off (the recalibrated model) and the effect at its nominal strength.
+// Each candidate's fit starts from the best of four points: the effect
+// off (the recalibrated model) and the effect at 0.4, 1 and 2.5 x its
+// nominal strength (multi-start over the strength range; candidateFit.cpp).
 //
 // Supporting evidence: each effect's own signature s = m(nominal strength)
 // - m(recalibrated) (the change the effect makes at its catalogue's
