@@ -27,15 +27,11 @@ License
 
 #include "immersedSpheroid.H"
 #include "spheroidEntryChecks.H"
-#include "checkEntries.H"
-#include "spheroidContinuation.H"
 #include "IOdictionary.H"
-#include "vectorIOField.H"
 
 #include "derivedProperties.h"
 #include "shapeObservables.h"
 
-#include <chrono>
 #include <cmath>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -166,10 +162,8 @@ void Foam::immersedSpheroid::createModel()
             runTime_, props_, params_, reference, false, {"coupling"}
         )
     );
-    model_ = &host_->model();
-    load_ = &host_->load();
 
-    const label nv = model_->numShell();
+    const label nv = host_->model().numShell();
     Fc_.setZero(3, nv);
     J_.setZero(3, nv);
     u_.setZero(3, nv);
@@ -179,7 +173,8 @@ void Foam::immersedSpheroid::createModel()
         OStringStream title;
         title
             << "spheroidFoam, case " << runTime_.caseName() << ": " << nv
-            << " shell vertices, " << model_->numCore() << " core particles,"
+            << " shell vertices, " << host_->model().numCore()
+            << " core particles,"
             << " deltaT " << deltaT_ << " s = " << nSub_ << " DPD steps, seed "
             << label(props_.options().seed);
         host_->createWriters(title.str(), membraneFluxMeter::columns());
@@ -193,11 +188,12 @@ void Foam::immersedSpheroid::createModel()
         );
         if (mag(v0) > 0)
         {
-            dpd::Points v = model_->velocities();
+            dpd::SpheroidModel& model = host_->model();
+            dpd::Points v = model.velocities();
             v.colwise() += dpd::Vec3(v0.x(), v0.y(), v0.z())/units.velocityToSI(1);
-            model_->setState
+            model.setState
             (
-                model_->positions(), v, model_->forces(), model_->stepCount()
+                model.positions(), v, model.forces(), model.stepCount()
             );
         }
         return;
@@ -209,9 +205,9 @@ void Foam::immersedSpheroid::createModel()
 
 Foam::tmp<Foam::pointField> Foam::immersedSpheroid::shellPoints() const
 {
-    const dpd::Points& x = model_->positions();
+    const dpd::Points& x = host_->model().positions();
     const scalar L = params_.units.length();
-    tmp<pointField> tX(new pointField(model_->numShell()));
+    tmp<pointField> tX(new pointField(host_->model().numShell()));
     pointField& X = tX.ref();
     forAll(X, i)
     {
@@ -233,8 +229,6 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
     nSub_(1),
     params_(),
     host_(),
-    model_(nullptr),
-    load_(nullptr),
     active_(false),
     Fext_(dpd::Vec3::Zero()),
     lastFext_(dpd::Vec3::Zero())
@@ -251,11 +245,14 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
     readControls();
     createModel();
 
-    const label nv = model_->numShell();
+    const label nv = host_->model().numShell();
     const pointField X(shellPoints());
     fluxMeter_.reset
     (
-        new membraneFluxMeter(model_->positions().leftCols(nv), runTime_.value())
+        new membraneFluxMeter
+        (
+            host_->model().positions().leftCols(nv), runTime_.value()
+        )
     );
 
     // Walls first (the clearer message), then the mesh (the stencil refuses
@@ -268,7 +265,7 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
             new spheroidWallContact
             (
                 mesh_, dict.subDict("wall"), params_, rho_*nu_,
-                model_->shell().tri, props_.options().seed
+                host_->model().shell().tri, props_.options().seed
             )
         );
         wall_->check(X);

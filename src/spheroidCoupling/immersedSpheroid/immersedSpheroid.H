@@ -156,10 +156,6 @@ class immersedSpheroid
         //  on the reference shell placed at the centre
         std::unique_ptr<spheroidHost> host_;
 
-        //- The host's model and load
-        dpd::SpheroidModel* model_;
-        spheroidLoad* load_;
-
         //- Stencil, the fluid's response at it, coupling, walls
         autoPtr<immersedBoundaryStencil> stencil_;
         autoPtr<immersedFluidResponse> fluid_;
@@ -270,7 +266,7 @@ public:
         //- The model
         const dpd::SpheroidModel& model() const
         {
-            return *model_;
+            return host_->model();
         }
 
         //- Advance the spheroid over the fluid step and add its force to

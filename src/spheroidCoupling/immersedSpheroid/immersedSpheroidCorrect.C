@@ -73,7 +73,7 @@ void Foam::immersedSpheroid::correct
     }
 
     const dpd::UnitScaling& units = params_.units;
-    const label nv = model_->numShell();
+    const label nv = host_->model().numShell();
     times_.startStep();
 
     // 0. A shell that moves more than a kernel width h per fluid step
@@ -82,7 +82,8 @@ void Foam::immersedSpheroid::correct
     {
         const scalar vMax =
             units.velocityToSI(1)
-           *model_->velocities().leftCols(nv).colwise().norm().maxCoeff();
+           *host_->model().velocities().leftCols(nv).colwise().norm()
+           .maxCoeff();
         // (h is the same on every processor: no reduction)
         const scalar hMin = min(stencil_->h());
         const scalar co = vMax*deltaT_/hMin;
@@ -124,7 +125,7 @@ void Foam::immersedSpheroid::correct
 
     const scalar dt = params_.timeStep;
     J_.setZero();
-    coupling_->beginStep(*model_, u_, Fc_, J_);
+    coupling_->beginStep(host_->model(), u_, Fc_, J_);
     dpd::Points FcOld(3, nv);
     dpd::Vec3 Jext(dpd::Vec3::Zero());
 
@@ -135,12 +136,12 @@ void Foam::immersedSpheroid::correct
         {
             FcOld = Fc_;
             const dpd::Vec3 FextOld = Fext_;
-            model_->step();
+            host_->model().step();
             J_ += (0.5*dt)*(FcOld + Fc_);
             Jext += (0.5*dt)*(FextOld + Fext_);
         }
         active_ = false;
-        coupling_->endStep(*model_, u_, J_);
+        coupling_->endStep(host_->model(), u_, J_);
     }
     catch (const dpd::InstabilityError& err)
     {
@@ -184,7 +185,7 @@ void Foam::immersedSpheroid::dragCoefficient(volScalarField& beta) const
     beta.primitiveFieldRef() = 0;   // spread() corrects the boundaries
     const scalarField zeta
     (
-        model_->numShell(),
+        host_->model().numShell(),
         coupling_->implicitFluidDrag()/rho_
     );
     stencil_->spread(zeta, beta);
@@ -206,7 +207,7 @@ void Foam::immersedSpheroid::wallFilmCoefficient
 {
     beta.primitiveFieldRef() = 0;   // spread() corrects the boundaries
     source.primitiveFieldRef() = Zero;
-    const label nv = model_->numShell();
+    const label nv = host_->model().numShell();
     Eigen::VectorXd gamma;
     dpd::Points normal;
     vectorField resolved;
@@ -217,7 +218,8 @@ void Foam::immersedSpheroid::wallFilmCoefficient
     }
     wall_->filmFriction
     (
-        model_->positions(), nv, gamma, normal, measured ? &resolved : nullptr
+        host_->model().positions(), nv, gamma, normal,
+        measured ? &resolved : nullptr
     );
     const scalar unit = params_.units.frictionToSI(1)/rho_;
     scalarField c(nv);
@@ -235,8 +237,8 @@ void Foam::immersedSpheroid::wallFilmCoefficient
 
 Foam::vector Foam::immersedSpheroid::momentum() const
 {
-    const label nv = model_->numShell();
-    const dpd::Points& v = model_->velocities();
+    const label nv = host_->model().numShell();
+    const dpd::Points& v = host_->model().velocities();
     // Shell vertices (mass rho_s A0tot/Nv) only when they carry momentum
     dpd::Vec3 P = params_.mass*dpd::Vec3(v.rightCols(v.cols() - nv).rowwise().sum());
     if (coupling_->massiveShell())
@@ -279,8 +281,8 @@ void Foam::immersedSpheroid::report(const volVectorField& U) const
             F =
                 wall_->filmForce
                 (
-                    model_->positions(), model_->velocities(),
-                    model_->numShell(), nFilm
+                    host_->model().positions(), host_->model().velocities(),
+                    host_->model().numShell(), nFilm
                 );
             Info<< "Spheroid: wall film force " << F << " N on " << nFilm
                 << " vertices" << endl;
@@ -294,7 +296,7 @@ void Foam::immersedSpheroid::summary(const scalar cpuPU) const
 {
     times_.summary
     (
-        cpuPU, *model_, nSub_,
+        cpuPU, host_->model(), nSub_,
         immersedSpheroidFiles::path(runTime_, "profile.dat")
     );
 }

@@ -41,14 +41,14 @@ Description
 void Foam::immersedSpheroid::createCoupling(const pointField& X)
 {
     const dictionary& dict = props_.dict();
-    const label nv = model_->numShell();
+    const label nv = host_->model().numShell();
 
     stencil_.reset(new immersedBoundaryStencil(mesh_, dict));
     stencil_->update(X);
 
     // Mean edge length of the shell [m] against the kernel width
     {
-        const dpd::MeshTopology& topo = model_->topology();
+        const dpd::MeshTopology& topo = host_->model().topology();
         scalar sum = 0;
         for (const auto& e : topo.edges)
         {
@@ -96,7 +96,7 @@ void Foam::immersedSpheroid::createCoupling(const pointField& X)
 
 void Foam::immersedSpheroid::startCoupling()
 {
-    const label nv = model_->numShell();
+    const label nv = host_->model().numShell();
     const word startName = runTime_.timeName();
     if (!spheroidState::found(runTime_, startName))
     {
@@ -135,18 +135,18 @@ void Foam::immersedSpheroid::startCoupling()
 
 void Foam::immersedSpheroid::attachCouplingForce()
 {
-    model_->setExternalForce
+    host_->model().setExternalForce
     (
         [this](const dpd::Points& x, const dpd::Points& v, double, dpd::Points& f)
         {
             if (!active_) return;
-            const label nv = model_->numShell();
+            const label nv = host_->model().numShell();
             const dpd::Vec3 before = f.leftCols(nv).rowwise().sum();
-            load_->addForce(x, nv, f);
+            host_->load().addForce(x, nv, f);
             if (wall_.valid())
             {
                 const auto t0 = std::chrono::steady_clock::now();
-                wall_->addForces(x, v, nv, model_->stepCount(), f);
+                wall_->addForces(x, v, nv, host_->model().stepCount(), f);
                 times_.wallClock +=
                     std::chrono::duration<double>
                     (
@@ -154,7 +154,7 @@ void Foam::immersedSpheroid::attachCouplingForce()
                     ).count();
             }
             Fext_ = dpd::Vec3(f.leftCols(nv).rowwise().sum()) - before;
-            coupling_->force(x, v, model_->stepCount(), u_, f, Fc_);
+            coupling_->force(x, v, host_->model().stepCount(), u_, f, Fc_);
         }
     );
 }

@@ -26,7 +26,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "immersedSpheroid.H"
-#include "spheroidContinuation.H"
 #include "spheroidInteriorIndicator.H"
 
 #include <cmath>
@@ -69,7 +68,7 @@ void Foam::immersedSpheroid::writeCloud() const
     // Each processor holds the vertices in its own cells
     const pointField X(shellPoints());
     const scalar vUnit = params_.units.velocityToSI(1);
-    const dpd::Points& v = model_->velocities();
+    const dpd::Points& v = host_->model().velocities();
 
     passiveParticleCloud cloud(mesh_, "spheroid", IDLList<passiveParticle>());
     DynamicList<vector> Uv, Fv;
@@ -108,7 +107,8 @@ Foam::scalarList Foam::immersedSpheroid::membraneFluxes()
     vectorField uX;
     stencil_->update(shellPoints());
     stencil_->interpolate(U.primitiveField(), uX);
-    return fluxMeter_->fluxes(*model_, params_.units, uX, runTime_.value());
+    return
+        fluxMeter_->fluxes(host_->model(), params_.units, uX, runTime_.value());
 }
 
 
@@ -158,7 +158,7 @@ void Foam::immersedSpheroid::indicator(volScalarField& I) const
     // Over the kernel's half support
     spheroidInteriorIndicator
     (
-        shellPoints(), model_->triangles(),
+        shellPoints(), host_->model().triangles(),
         stencil_->kernel().support()*gMax(stencil_->h()), I
     );
 }

@@ -28,7 +28,6 @@ License
 #include "dpdSpheroid.H"
 #include "spheroidEntryChecks.H"
 #include "checkEntries.H"
-#include "spheroidContinuation.H"
 
 #include "derivedProperties.h"
 

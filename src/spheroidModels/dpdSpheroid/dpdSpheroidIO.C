@@ -26,7 +26,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "dpdSpheroid.H"
-#include "spheroidContinuation.H"
 
 #include <cmath>
 
