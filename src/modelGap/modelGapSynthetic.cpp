@@ -64,7 +64,7 @@ bool hiddenVariant(const std::string& effect, ModelVariant& v, double s = 1) {
   for (const Effect& e : defaultCatalogue())
     if (e.name == effect && !e.parameters.empty() && !e.needsCore) {
       for (const FreeParameter& p : e.parameters) {
-        const double x = s == 1 ? p.nominal : s * p.nominal;
+        const double x = s * p.nominal;
         if (!(x >= p.lower && x <= p.upper) || !(s >= 0)) {
           std::cerr << "strength " << s << " gives " << p.name << " = " << x << ", outside its bounds ("
                     << p.lower << " " << p.upper << ")\n";

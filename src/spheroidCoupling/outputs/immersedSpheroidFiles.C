@@ -27,6 +27,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "immersedSpheroidFiles.H"
+#include "spheroidDataWriter.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -102,9 +103,7 @@ Foam::fileName Foam::immersedSpheroidFiles::path
     const word& name
 )
 {
-    return
-        runTime.globalPath()/"postProcessing"/"spheroid"
-       /runTime.timeName(runTime.startTime().value())/name;
+    return spheroidDataWriter::outputDir(runTime)/name;
 }
 
 

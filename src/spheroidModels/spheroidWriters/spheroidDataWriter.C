@@ -192,6 +192,14 @@ void Foam::spheroidDataWriter::writeShape
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
+Foam::fileName Foam::spheroidDataWriter::outputDir(const Time& runTime)
+{
+    return
+        runTime.globalPath()/"postProcessing"/"spheroid"
+       /runTime.timeName(runTime.startTime().value());
+}
+
+
 Foam::spheroidDataWriter::spheroidDataWriter
 (
     const Time& runTime,
@@ -202,7 +210,7 @@ Foam::spheroidDataWriter::spheroidDataWriter
     const List<string>& extraColumns
 )
 :
-    dir_(runTime.globalPath()/"postProcessing"/"spheroid"/runTime.timeName()),
+    dir_(outputDir(runTime)),
     camera_(camera),
     tracker_([numPoints]{ dpd::OutlineStrainOptions o; o.numPoints = numPoints; return o; }()),
     extraColumns_(extraColumns),

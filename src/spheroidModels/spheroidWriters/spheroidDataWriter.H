@@ -140,6 +140,13 @@ public:
         );
 
 
+    // Static Member Functions
+
+        //- postProcessing/spheroid/<start time>: the directory of a
+        //  spheroid's outputs (spheroid.dat and its hosts' files)
+        static fileName outputDir(const Time& runTime);
+
+
     // Member Functions
 
         //- Reference outline from the shell (a fresh start)
