@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 #include "series.h"
@@ -232,6 +233,17 @@ CandidateResult runCandidate(const Observations& obs, const Shells& shells,
   }
   if (en.ok) c.signatureCorrelation = signatureCorrelation(obs, calibrated.series, en.series, calibrated.offset);
   return c;
+}
+
+ModelFunction candidateSurrogate(const CompressionSetup& roundSetup, const ModelVariant& base,
+                                 const std::vector<FreeParameter>& cal, const CandidateResult& c,
+                                 bool corrected) {
+  auto own = std::make_shared<CompressionSetup>(roundSetup);
+  own->timeStep = roundTimeStep(roundSetup, base, cal, {c.effect});
+  auto correction = corrected ? std::make_shared<Series>(c.correction) : nullptr;
+  return [own, correction](const ModelVariant& v) {
+    return applyCorrection(simulateCompression(*own, v), correction.get());
+  };
 }
 
 }  // namespace detail

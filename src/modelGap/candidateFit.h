@@ -48,6 +48,13 @@ CandidateResult runCandidate(const Observations& obs, const Shells& shells,
                              const Series& calibratedCorrection, int fineEvaluations,
                              const WorkflowOptions& opt);
 
+// The model a candidate's uncertainties and profile are computed on: the
+// coarse shell at the candidate's own step plus its correction at the fit
+// (when corrected); it owns copies of both
+ModelFunction candidateSurrogate(const CompressionSetup& roundSetup, const ModelVariant& base,
+                                 const std::vector<FreeParameter>& cal, const CandidateResult& c,
+                                 bool corrected);
+
 }  // namespace detail
 }  // namespace modelGap
 

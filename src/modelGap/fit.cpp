@@ -117,7 +117,7 @@ FitResult fitParameters(const Observations& obs, const ModelFunction& model,
   o.set_lower_bounds(std::vector<double>(k, 0.0));
   o.set_upper_bounds(std::vector<double>(k, 1.0));
   o.set_initial_step(opt.initialStep);
-  o.set_xtol_abs(2e-3);
+  o.set_xtol_abs(opt.tolerance);
   o.set_maxeval(opt.maxEvaluations);
   o.set_min_objective(
       [](const std::vector<double>& u, std::vector<double>&, void* d) {
@@ -154,6 +154,9 @@ void fitUncertainties(const Observations& obs, const ModelFunction& model,
                       const FitOptions& opt, FitResult& r) {
   const size_t k = params.size();
   r.sigmas.assign(k, std::numeric_limits<double>::infinity());
+  r.correlations.clear();
+  r.weakDirection.clear();
+  r.weakSigma = std::numeric_limits<double>::infinity();
   if (!r.ok || k == 0) return;
 
   // Hessian in unit coordinates about the best point
@@ -184,11 +187,27 @@ void fitUncertainties(const Observations& obs, const ModelFunction& model,
     }
   }
   if (!H.allFinite()) return;
+  const int dof = std::max(1, obs.numSamples() - static_cast<int>(k) - 1);
+  const double scale = std::max(1.0, opt.correlationTime * r.chi2 / dof);
+  {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(H);  // ascending eigenvalues
+    if (eig.info() == Eigen::Success) {
+      const double l = eig.eigenvalues()(0);
+      const Eigen::VectorXd v = eig.eigenvectors().col(0);
+      Eigen::Index big = 0;
+      v.cwiseAbs().maxCoeff(&big);
+      const double sign = v(big) < 0 ? -1 : 1;  // its largest component positive
+      r.weakDirection.assign(k, 0.0);
+      for (size_t j = 0; j < k; ++j) r.weakDirection[j] = sign * v(j);
+      r.weakSigma = l > 0 ? std::sqrt(2.0 * scale / l) : std::numeric_limits<double>::infinity();
+    }
+  }
   Eigen::LLT<Eigen::MatrixXd> llt(H);
   if (llt.info() != Eigen::Success) return;
   Eigen::MatrixXd C = 2.0 * llt.solve(Eigen::MatrixXd::Identity(k, k));
-  const int dof = std::max(1, obs.numSamples() - static_cast<int>(k) - 1);
-  const double scale = std::max(1.0, opt.correlationTime * r.chi2 / dof);
+  r.correlations.assign(k * k, 0.0);
+  for (size_t a = 0; a < k; ++a)
+    for (size_t b = 0; b < k; ++b) r.correlations[a * k + b] = C(a, b) / std::sqrt(C(a, a) * C(b, b));
   for (size_t j = 0; j < k; ++j) {
     if (!(C(j, j) > 0)) continue;
     // dtheta/du at the fit

@@ -12,7 +12,8 @@
 // one per iteration) and respects bounds. The parameters are fitted in
 // unit coordinates u in [0, 1] (FreeParameter::toUnit: linear, or
 // logarithmic for factors spanning decades) so that one step size suits
-// all; initial step 0.15, stop at |du| < 2e-3 or after maxEvaluations.
+// all; initial step 0.15, stop at |du| < tolerance (2e-3) or after
+// maxEvaluations.
 //
 // A model run that fails (instability, bad input) at some theta makes the
 // objective there 10 x the starting chi2 (BOBYQA then steers away); if the
@@ -25,6 +26,10 @@
 // the residual's correlation time tau, FitOptions, as in overdispersion()), and
 // mapped to the parameters by their du/dtheta. A non-positive-definite H
 // (a parameter at its bound, or flat) gives an infinite uncertainty.
+// Where two parameters trade off (bending against the shear modulus), the
+// correlation C_ab / sqrt(C_aa C_bb) and H's weakest eigenvector say which
+// combination the data do not fix. The curvature is local: the intervals
+// of named effects come from the profile likelihood (profile.h).
 #ifndef MODELGAP_FIT_H
 #define MODELGAP_FIT_H
 
@@ -47,6 +52,7 @@ struct FitOptions {
   double initialStep = 0.15;       // BOBYQA's first step (unit coordinates)
   double fineInitialStep = 0.05;   // the same for the fine-shell stage (workflow.h)
   double correlationTime = 1;      // of the residual: the covariance scale is max(1, tau chi2/dof)
+  double tolerance = 2e-3;         // stop at |du| below it (unit coordinates)
 };
 
 struct FitResult {
@@ -59,6 +65,14 @@ struct FitResult {
   double startChi2 = 0;              // at the starting point
   int evaluations = 0, failedEvaluations = 0;
   Series series;                     // the model at the fit
+  // From the curvature (fitUncertainties): the parameters' correlation
+  // matrix (row-major, k x k; empty if H is not positive definite), and
+  // the least identified direction, the eigenvector of H's smallest
+  // eigenvalue in unit coordinates, with the standard deviation along it
+  // (infinite if that eigenvalue is not positive: a flat direction)
+  std::vector<double> correlations;
+  std::vector<double> weakDirection;
+  double weakSigma = 0;
 };
 
 // The model with these parameter values (offset profiled): chi2, series.

@@ -32,7 +32,10 @@
 // compressionModel.h (ramp 0.02-0.05 s, hold to 0.12 s, release to 0.14 s,
 // end 0.22 s), no core. Options also: -modelErrorVertices N (642; 0 = off),
 // -fineEvaluations N (12: runs of that fine shell per fit, workflow.h),
-// -maxEvaluations N (40: runs of the coarse surrogate per fit).
+// -maxEvaluations N (40: runs of the coarse surrogate per fit),
+// -intervals 0|1 (1: the named effect's profile-likelihood interval,
+// profile.h; the RESULT line then gives it with the truth),
+// -checkInterval 0|1 (0; 1: hidden also fails unless it holds the truth).
 
 
 #include <algorithm>
@@ -207,7 +210,8 @@ int main(int argc, char** argv) {
                                           {"modelErrorVertices", "642"}, {"fineEvaluations", "12"},
                                           {"maxEvaluations", "40"},
                                           {"positionNoise", "2e-6"}, {"strength", "1"},
-                                          {"expect", "named"}};
+                                          {"expect", "named"},     {"intervals", "1"},
+                                          {"checkInterval", "0"}};
   int a = 3;
   std::string out;
   if (mode == "generate" || mode == "degrade") {
@@ -266,6 +270,7 @@ int main(int argc, char** argv) {
     wo.fit.maxEvaluations = std::stoi(o["maxEvaluations"]);
     wo.modelErrorVertices = std::stoi(o["modelErrorVertices"]);
     wo.fineEvaluations = std::stoi(o["fineEvaluations"]);
+    wo.intervals = o["intervals"] != "0";
     const Observations obs = selectObservations(data, {}, compressionColumns(model.numPoints));
     for (const std::string& w : checkPlausible(obs, model)) std::cerr << "warning: " << w << "\n";
     for (size_t c = 0; c < obs.names.size(); ++c)
@@ -303,7 +308,19 @@ int main(int argc, char** argv) {
               << " named " << named << (between.empty() ? "" : " between " + between)
               << " gap beyond the known noise " << before << " -> " << after << " ratio "
               << (before > 0 ? after / before : 0) << "; RMSE " << rb << " -> " << ra << " ratio "
-              << (rb > 0 ? ra / rb : 0) << "\n";
+              << (rb > 0 ? ra / rb : 0);
+    // The named effect's interval against the hidden truth (s x nominal)
+    bool covered = false;
+    if (r0.named >= 0 && named == what && !r0.ranking[r0.named].intervals.empty()) {
+      const CandidateResult& c = r0.ranking[r0.named];
+      const ProfileInterval& p = c.intervals.front();
+      const double truth = std::stod(o["strength"]) * c.effect.parameters.front().nominal;
+      covered = p.contains(truth);
+      std::cout << "; interval " << p.lower << " " << p.upper << " open " << p.lowerOpen << p.upperOpen
+                << " truth " << truth << " covered " << (covered ? "yes" : "no");
+    }
+    std::cout << "\n";
+    if (o["checkInterval"] != "0" && !covered) return 1;  // the strength's interval must hold the truth
     if (o["expect"] == "ambiguous")  // the hidden effect among those tied
       return std::find(r0.ambiguous.begin(), r0.ambiguous.end(), what) != r0.ambiguous.end() ? 0 : 1;
     if (named != what) return 1;

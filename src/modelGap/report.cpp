@@ -45,6 +45,41 @@ void writeSeries(const std::string& file, const Observations& obs, const std::ve
   }
 }
 
+// The named effect's strength: the profile-likelihood intervals
+// (profile.h), the curvature's correlations and its least identified
+// direction (fit.h)
+void strengthSection(std::ostream& md, const CandidateResult& c, double overdispersion) {
+  md << "\n### Strength of " << c.effect.name << "\n\n";
+  if (c.intervals.empty()) md << "No profile-likelihood interval was computed.\n";
+  for (const ProfileInterval& p : c.intervals) {
+    md << "- " << p.parameter << ": best " << fmt(p.best) << ", interval " << describe(p)
+       << " (profile likelihood: the calibration refitted at each of " << p.points.size()
+       << " points, chi2 rise " << fmt(p.level) << " = " << fmt(p.level / std::max(1.0, overdispersion))
+       << " x the overdispersion; " << p.runs << " runs). The profile alone gives " << fmt(p.profileLower)
+       << " to " << fmt(p.profileUpper) << "; each side is widened by the shell's share " << fmt(p.modelError)
+       << ", the estimate's shift from the coarse shell alone to the fine one (workflow.h).";
+    if (p.lowerOpen || p.upperOpen)
+      md << " An end marked open is where the search stopped (a bound, or a run that failed) "
+            "with the misfit still inside the level: the data do not close the interval there.";
+    md << "\n";
+  }
+  const size_t k = c.parameters.size();
+  if (k > 1 && c.fit.correlations.size() == k * k) {
+    md << "\nCorrelations of the fitted parameters (from the misfit's curvature):";
+    for (size_t a = 0; a < k; ++a)
+      for (size_t b = 0; b < a; ++b)
+        md << " " << c.parameters[a].name << " with " << c.parameters[b].name << " "
+           << fmt(c.fit.correlations[a * k + b], 2) << ";";
+    md << "\n";
+  }
+  if (k > 1 && c.fit.weakDirection.size() == k) {
+    md << "\nLeast identified direction (unit coordinates of the fit, fit.h):";
+    for (size_t a = 0; a < k; ++a) md << " " << fmt(c.fit.weakDirection[a], 2) << " " << c.parameters[a].name;
+    md << "; standard deviation along it " << fmt(c.fit.weakSigma, 2)
+       << (std::isfinite(c.fit.weakSigma) ? "" : " (flat: not identified)") << ".\n";
+  }
+}
+
 }  // namespace
 
 void writeReport(const std::string& dir, const Observations& obs, const WorkflowResult& r,
@@ -114,6 +149,7 @@ void writeReport(const std::string& dir, const Observations& obs, const Workflow
     }
     md << "\nAn uncertainty +- inf: the misfit's curvature there is not positive definite (a "
           "parameter at its bound, or the misfit flat or not smooth in it; fit.h).\n";
+    if (rr.named >= 0) strengthSection(md, rr.ranking[rr.named], rr.overdispersion);
     md << "\nExpected signatures:\n\n";
     for (const CandidateResult& c : rr.ranking) md << "- " << c.effect.name << ": " << c.effect.signature << "\n";
     md << "\n### Gap before and after (mean over observables, phase \"all\")\n\n"

@@ -203,12 +203,7 @@ WorkflowResult runWorkflow(const Observations& obsIn, const CompressionSetup& se
         if (c.status != "ok" || c.parameters.empty() || c.effect.type == "fluidForces") continue;
         up.emplace_back([&, j]() {
           CandidateResult& cj = rr.ranking[j];
-          CompressionSetup own = setup;
-          own.timeStep = roundTimeStep(setup, base, cal, {cj.effect});
-          const Series* correction = shells.corrected ? &cj.correction : nullptr;
-          const ModelFunction m = [&own, correction](const ModelVariant& v) {
-            return applyCorrection(simulateCompression(own, v), correction);
-          };
+          const ModelFunction m = candidateSurrogate(setup, base, cal, cj, shells.corrected);
           FitOptions fo = opt.fit;
           fo.correlationTime = rr.correlationTime;
           fitUncertainties(obs, m, cj.parameters, base, fo, cj.fit);
@@ -224,6 +219,30 @@ WorkflowResult runWorkflow(const Observations& obsIn, const CompressionSetup& se
         rr.named >= 0 ? analyseGap(obs, rr.ranking[0].fit.series, rr.ranking[0].fit.offset, rr.phases)
                       : rr.gapCalibrated;
     rr.verdict = decision.verdict;
+    if (rr.named >= 0 && opt.intervals && rr.ranking[rr.named].effect.type != "fluidForces") {
+      CandidateResult& c = rr.ranking[rr.named];
+      const ModelFunction m = candidateSurrogate(setup, base, cal, c, shells.corrected);
+      ProfileOptions po = opt.profile;
+      po.maxOffset = opt.fit.maxOffset;
+      // the shell's share: the same fit on the coarse shell alone
+      FitResult coarse;
+      if (shells.corrected) {
+        FitOptions fo = opt.fit;
+        fo.uncertainties = false;
+        coarse = fitParameters(obs, candidateSurrogate(setup, base, cal, c, false), c.parameters,
+                               c.fit.values, base, fo);
+      }
+      for (size_t k = cal.size(); k < c.parameters.size(); ++k) {
+        c.intervals.push_back(profileInterval(obs, m, c.parameters, c.fit.values, k, base,
+                                              rr.overdispersion, po, opt.threads));
+        if (coarse.ok) widen(c.intervals.back(), c.parameters[k], std::abs(coarse.values[k] - c.fit.values[k]));
+        if (opt.verbose)
+          std::cout << "modelGap: " << c.parameters[k].name << " profile-likelihood interval "
+                    << describe(c.intervals.back()) << " (" << c.intervals.back().runs << " runs; the profile's "
+                    << c.intervals.back().profileLower << " to " << c.intervals.back().profileUpper
+                    << ", widened by the shell's share " << c.intervals.back().modelError << ")" << std::endl;
+      }
+    }
     rr.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     if (opt.verbose) std::cout << "modelGap: " << rr.verdict << std::endl;
     const int named = rr.named;
@@ -259,6 +278,10 @@ std::string summary(const WorkflowResult& r) {
         for (size_t k = 0; k < c.parameters.size() && k < c.fit.values.size(); ++k)
           o << "  " << c.parameters[k].name << " = " << c.fit.values[k] << " +- "
             << (k < c.fit.sigmas.size() ? c.fit.sigmas[k] : 0.0);
+        for (const ProfileInterval& p : c.intervals)
+          o << "  " << p.parameter << " in " << describe(p);
+        if (!c.fit.correlations.empty() && c.parameters.size() > 1)
+          o << "  correlation " << c.fit.correlations[1];
       } else {
         o << " (" << c.message << ")";
       }

@@ -35,6 +35,18 @@
 // off (the recalibrated model) and the effect at 0.4, 1 and 2.5 x its
 // nominal strength (multi-start over the strength range; candidateFit.cpp).
 //
+// Strength of a named effect: each of its parameters gets a profile-
+// likelihood interval (profile.h; the calibration refitted at every point)
+// on the candidate's surrogate with the correction at its fit, at the
+// round's overdispersion, widened on each side by the shell's share: the
+// shift of the estimate between the same fit on the coarse shell alone
+// and on the fine one, taken as the bound of the error the fine shell
+// still makes (the shell's error shrinks with its resolution, from 162-642
+// to 642-2562 vertices: tutorials/modelGap/doc/notes.md; the statistical
+// interval alone, blind to that error, held the truth of data from a
+// finer shell too rarely). The curvature's +- and the parameters'
+// correlation are reported beside it (fit.h).
+//
 // Supporting evidence: each effect's own signature s = m(nominal strength)
 // - m(recalibrated) (the change the effect makes at its catalogue's
 // nominal value, NOT at the fitted one, so it is independent of the fit),
@@ -95,6 +107,7 @@
 #include "effects.h"
 #include "fit.h"
 #include "gapAnalysis.h"
+#include "profile.h"
 
 namespace modelGap {
 
@@ -108,6 +121,8 @@ struct WorkflowOptions {
   int modelErrorVertices = 0;               // 0: no discretisation correction
   int fineEvaluations = 12;                 // runs of the fine shell per fit (with a correction)
   std::vector<Phase> phases;                // empty: from the load schedule
+  bool intervals = true;                    // profile-likelihood intervals of a named effect
+  ProfileOptions profile;
   bool verbose = true;
   // The program's hooks (shellHooks.h): run a fluidForces effect's command
   // in its flow case, true on success (unset: such a candidate reads the
@@ -126,6 +141,7 @@ struct CandidateResult {
   int k = 0;
   double bic = 0, aic = 0, deltaBic = 0, deltaAic = 0, signatureCorrelation = 0;
   Series correction;    // the discretisation correction at the fit (if on)
+  std::vector<ProfileInterval> intervals;  // of the effect's parameters, if named (profile.h)
 };
 
 struct RoundResult {

@@ -2,7 +2,8 @@
 # tutorials/modelGap/validation/namingGrid on made-up verdicts whose matrix
 # is known: -matrix counts each RESULT line once in its row (the hidden
 # effect) and column (the verdict, ambiguous and none included) and gives
-# the share named right and the false alarms; -run calls modelGapSynthetic
+# the share named right and the false alarms, and the strength intervals
+# that hold the truth; -run calls modelGapSynthetic
 # hidden once per missing cell of the grid (here a stand-in that answers
 # from its arguments), skips the cells already in the results file and
 # those beyond a candidate's bounds, and refuses an unknown grid entry.
@@ -13,8 +14,8 @@ cd "$dir" || fail "no $dir"
 
 cat > made-up.txt <<'EOF'
 RESULT hidden prestress strength 0.4 seed 13 named ambiguous between membraneViscosity,prestress gap beyond the known noise 1 -> 1 ratio 1; RMSE 1 -> 1 ratio 1
-RESULT hidden prestress strength 1 seed 13 named prestress gap beyond the known noise 1 -> 0.3 ratio 0.3; RMSE 1 -> 0.3 ratio 0.3
-RESULT hidden prestress strength 2.5 seed 13 named prestress gap beyond the known noise 1 -> 0.3 ratio 0.3; RMSE 1 -> 0.3 ratio 0.3
+RESULT hidden prestress strength 1 seed 13 named prestress gap beyond the known noise 1 -> 0.3 ratio 0.3; RMSE 1 -> 0.3 ratio 0.3; interval 0.5 2 open 00 truth 1 covered yes
+RESULT hidden prestress strength 2.5 seed 13 named prestress gap beyond the known noise 1 -> 0.3 ratio 0.3; RMSE 1 -> 0.3 ratio 0.3; interval 0.5 2 open 01 truth 2.5 covered no
 RESULT hidden adhesion strength 1 seed 13 named none gap beyond the known noise 1 -> 1 ratio 1; RMSE 1 -> 1 ratio 1
 RESULT hidden none strength 1 seed 16 named bendingRigidity gap beyond the known noise 1 -> 1 ratio 1; RMSE 1 -> 1 ratio 1
 RESULT hidden none strength 1 seed 26 named none gap beyond the known noise 1 -> 1 ratio 1; RMSE 1 -> 1 ratio 1
@@ -29,7 +30,10 @@ echo "$out" | grep -q 'x0.4: ambiguous; x1: prestress; x2.5: prestress | 2 of 3'
     || fail "prestress by strength"
 echo "$out" | grep -q '^Named right: 3 of 6 (50 %); false alarms in no-effect data: 1 of 2$' \
     || fail "the summary line"
-pass "-matrix counts the made-up verdicts"
+echo "$out" | grep -q 'x2.5: prestress | 2 of 3 | 1 of 2 (1) |$' || fail "prestress intervals"
+echo "$out" | grep -q '^Strength intervals .*: 1 of 2 hold the truth; 1 of them closed at both ends$' \
+    || fail "the intervals' line"
+pass "-matrix counts the made-up verdicts and intervals"
 
 # A stand-in for modelGapSynthetic: names the hidden effect at strength 1,
 # calls the others ambiguous; counts its calls

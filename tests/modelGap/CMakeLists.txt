@@ -3,7 +3,7 @@
 add_executable(modelGapTests
   modelGapDataTableTest.cpp modelGapSeriesTest.cpp modelGapFitTest.cpp
   modelGapEffectsTest.cpp modelGapWorkflowTest.cpp modelGapFlowDataTest.cpp
-  modelGapDecisionTest.cpp)
+  modelGapDecisionTest.cpp modelGapProfileTest.cpp)
 target_link_libraries(modelGapTests PRIVATE modelGap GTest::gtest_main)
 target_compile_definitions(modelGapTests PRIVATE
   MODELGAP_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}")
@@ -30,10 +30,17 @@ foreach(case membraneViscosity:11:0.02:1282 prestress:13:0.02:1282
   list(GET parts 1 seed)
   list(GET parts 2 noise)
   list(GET parts 3 dataVertices)
+  # two of them also check the strength's interval (profile.h) against
+  # the truth; the others leave the interval out (it costs a fifth more)
+  if(case STREQUAL "membraneViscosity:11:0.02:1282" OR case STREQUAL "bendingRigidity:17:0.02:1282")
+    set(interval -checkInterval 1)
+  else()
+    set(interval -intervals 0)
+  endif()
   add_test(NAME modelGapHidden.${effect}.seed${seed}
            COMMAND modelGapSynthetic hidden ${effect} -seed ${seed} -noise ${noise}
                    -dataVertices ${dataVertices} -threads 2 -maxEvaluations 24
-                   -fineEvaluations 8)
+                   -fineEvaluations 8 ${interval})
   set_tests_properties(modelGapHidden.${effect}.seed${seed} PROPERTIES
     LABELS "hidden" TIMEOUT 600 PROCESSORS 2)
 endforeach()
@@ -44,6 +51,7 @@ endforeach()
 # and name neither (decision.h).
 add_test(NAME modelGapHidden.prestress.x0.4.ambiguous
          COMMAND modelGapSynthetic hidden prestress -strength 0.4 -expect ambiguous -seed 13
-                 -noise 0.02 -dataVertices 1282 -threads 2 -maxEvaluations 24 -fineEvaluations 8)
+                 -noise 0.02 -dataVertices 1282 -threads 2 -maxEvaluations 24 -fineEvaluations 8
+                 -intervals 0)
 set_tests_properties(modelGapHidden.prestress.x0.4.ambiguous PROPERTIES
   LABELS "hidden" TIMEOUT 600 PROCESSORS 2)

@@ -1,68 +1,14 @@
 // NLopt fit with uncertainties, and the information criteria, on an
-// analytic "model" (no DPD): a relaxation y = A (1 - exp(-t/tau)) whose
-// ModelVariant fields carry A and tau.
+// analytic "model" (no DPD, relaxationModel.h).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "counterRng.h"
 #include "fit.h"
+#include "relaxationModel.h"
 
 using namespace modelGap;
-
-namespace {
-
-Series relaxation(double A, double tau) {
-  Series s;
-  s.names = {"strain"};
-  s.values.assign(1, {});
-  for (int i = 0; i <= 400; ++i) {
-    const double t = i * 1e-3;
-    s.time.push_back(t);
-    s.values[0].push_back(t < 0.05 ? 0.0 : A * (1 - std::exp(-(t - 0.05) / tau)));
-  }
-  return s;
-}
-
-// A in shearModulusFactor, tau in membraneViscosityFactor (x 0.01 s)
-const ModelFunction model = [](const ModelVariant& v) {
-  return relaxation(v.shearModulusFactor, 0.01 * v.membraneViscosityFactor);
-};
-
-Observations data(double A, double tau, double offset, double sigma, std::uint64_t seed) {
-  const dpd::CounterRng rng(seed, 0, 0);
-  Observations o;
-  o.names = {"strain"};
-  o.values.assign(1, {});
-  for (int i = 0; i < 150; ++i) {
-    const double t = i * 2e-3 + 0.01;
-    o.time.push_back(t);
-    double y = 0;
-    const double tm = t - offset;
-    if (tm > 0.05) y = A * (1 - std::exp(-(tm - 0.05) / (0.01 * tau)));
-    o.values[0].push_back(y + sigma * rng.gaussian(i, 0));
-  }
-  o.sigma = {sigma};
-  o.sigmaEstimated = {false};
-  return o;
-}
-
-FreeParameter amplitude() {
-  FreeParameter p;
-  p.name = "A";
-  p.initial = 1, p.lower = 0.2, p.upper = 5, p.nominal = 1, p.logScale = true;
-  p.set = [](ModelVariant& v, double x) { v.shearModulusFactor = x; };
-  return p;
-}
-FreeParameter timeConstant() {
-  FreeParameter p;
-  p.name = "tau";
-  p.initial = 1, p.lower = 0.3, p.upper = 10, p.nominal = 1, p.logScale = true;
-  p.set = [](ModelVariant& v, double x) { v.membraneViscosityFactor = x; };
-  return p;
-}
-
-}  // namespace
+using namespace modelGapTest;
 
 TEST(modelGapFit, RecoversParametersOffsetAndUncertainty) {
   // Truth A = 1.6, tau = 2.5 (x 0.01 s), offset 3 ms, sigma 0.02: the fit
