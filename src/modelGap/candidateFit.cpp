@@ -240,6 +240,28 @@ ModelFunction candidateSurrogate(const CompressionSetup& roundSetup, const Model
                                  bool corrected) {
   auto own = std::make_shared<CompressionSetup>(roundSetup);
   own->timeStep = roundTimeStep(roundSetup, base, cal, {c.effect});
+  // The profile and the curvature move every parameter at once: the step
+  // must also be stable with all of them at their stiffest bounds together
+  // (roundTimeStep takes one bound at a time, as a fit mostly moves one)
+  ModelVariant corner = base;
+  for (const FreeParameter& p : c.parameters) {
+    double stiffest = p.lower, dtMin = std::numeric_limits<double>::infinity();
+    for (double x : {p.lower, p.upper}) {
+      ModelVariant v = base;
+      p.set(v, x);
+      try {
+        const double dt = stableTimeStep(roundSetup, v);
+        if (dt < dtMin) dtMin = dt, stiffest = x;
+      } catch (const std::exception&) {
+      }
+    }
+    p.set(corner, stiffest);
+  }
+  try {
+    own->timeStep = std::min(own->timeStep, stableTimeStep(roundSetup, corner));
+  } catch (const std::exception&) {
+    // a corner that cannot be built: the round's step stands
+  }
   auto correction = corrected ? std::make_shared<Series>(c.correction) : nullptr;
   return [own, correction](const ModelVariant& v) {
     return applyCorrection(simulateCompression(*own, v), correction.get());

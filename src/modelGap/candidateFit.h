@@ -49,8 +49,9 @@ CandidateResult runCandidate(const Observations& obs, const Shells& shells,
                              const WorkflowOptions& opt);
 
 // The model a candidate's uncertainties and profile are computed on: the
-// coarse shell at the candidate's own step plus its correction at the fit
-// (when corrected); it owns copies of both
+// coarse shell plus its correction at the fit (when corrected), at the
+// candidate's own step or the smaller one stable with all its parameters
+// at their stiffest bounds at once; it owns copies of both
 ModelFunction candidateSurrogate(const CompressionSetup& roundSetup, const ModelVariant& base,
                                  const std::vector<FreeParameter>& cal, const CandidateResult& c,
                                  bool corrected);

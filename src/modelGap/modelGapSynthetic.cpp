@@ -8,7 +8,11 @@
 //   modelGapSynthetic hidden <effect|none> [options]   generate + run +
 //       check: exit 0 if the hidden effect is named (none: nothing named)
 //       and the gap shrinks by at least half; with -expect ambiguous, if
-//       the round is ambiguous between the hidden effect and another
+//       the round is ambiguous between the hidden effect and another and
+//       a measurement that would separate them is proposed (and with
+//       -followDesign 1, if the same hidden effect measured that way is
+//       named); with -expect identified, if it is named (no gap criterion:
+//       a weak effect's gap left is the shell's own error)
 //   modelGapSynthetic degrade <spheroid.dat> <data.dat> [options]   a
 //       spheroidFoam run's postProcessing/spheroid/<t>/spheroid.dat made
 //       into "measured" data as generate does (noise, clock offset; the
@@ -35,7 +39,10 @@
 // -maxEvaluations N (40: runs of the coarse surrogate per fit),
 // -intervals 0|1 (1: the named effect's profile-likelihood interval,
 // profile.h; the RESULT line then gives it with the truth),
-// -checkInterval 0|1 (0; 1: hidden also fails unless it holds the truth).
+// -checkInterval 0|1 (0; 1: hidden also fails unless it holds the truth),
+// -experiment <name> (asMeasured: data and model under an alternative of
+// experimentDesign.h), -design 0|1 (0: the separating measurement only
+// for an ambiguous round; 1: always).
 
 
 #include <algorithm>
@@ -211,7 +218,8 @@ int main(int argc, char** argv) {
                                           {"maxEvaluations", "40"},
                                           {"positionNoise", "2e-6"}, {"strength", "1"},
                                           {"expect", "named"},     {"intervals", "1"},
-                                          {"checkInterval", "0"}};
+                                          {"checkInterval", "0"},  {"experiment", "asMeasured"},
+                                          {"design", "0"},         {"followDesign", "0"}};
   int a = 3;
   std::string out;
   if (mode == "generate" || mode == "degrade") {
@@ -227,8 +235,8 @@ int main(int argc, char** argv) {
     }
     o[k.substr(1)] = argv[++a];
   }
-  if (o["expect"] != "named" && o["expect"] != "ambiguous") {
-    std::cerr << "-expect " << o["expect"] << ": expected named or ambiguous\n";
+  if (o["expect"] != "named" && o["expect"] != "ambiguous" && o["expect"] != "identified") {
+    std::cerr << "-expect " << o["expect"] << ": expected named, identified or ambiguous\n";
     return 2;
   }
   try {
@@ -244,7 +252,8 @@ int main(int argc, char** argv) {
       so.noiseFraction = std::stod(o["noise"]);
       so.clockOffset = std::stod(o["offset"]);
       so.noiseSeed = seed + 1000;
-      CompressionSetup fine = smallShellSetup(std::stoi(o["dataVertices"]), seed);
+      CompressionSetup fine = experimentByName(smallShellSetup(std::stoi(o["dataVertices"]), seed),
+                                               o["experiment"]).setup;
       fine.sampleInterval = 0.0025;
       data = syntheticData(fine, v, so, &knownSigma);
       data.file = "synthetic(" + what + ", seed " + o["seed"] + ")";
@@ -259,7 +268,8 @@ int main(int argc, char** argv) {
       std::cerr << "unknown mode " << mode << "\n";
       return 2;
     }
-    CompressionSetup model = smallShellSetup(std::stoi(o["modelVertices"]), 1);
+    CompressionSetup model = experimentByName(smallShellSetup(std::stoi(o["modelVertices"]), 1),
+                                              o["experiment"]).setup;
     WorkflowOptions wo;
     useShellHooks(wo);   // gnuplot for the report
     wo.calibration = {makeCalibration("shearModulus")};
@@ -271,6 +281,7 @@ int main(int argc, char** argv) {
     wo.modelErrorVertices = std::stoi(o["modelErrorVertices"]);
     wo.fineEvaluations = std::stoi(o["fineEvaluations"]);
     wo.intervals = o["intervals"] != "0";
+    wo.designAlways = o["design"] != "0";
     const Observations obs = selectObservations(data, {}, compressionColumns(model.numPoints));
     for (const std::string& w : checkPlausible(obs, model)) std::cerr << "warning: " << w << "\n";
     for (size_t c = 0; c < obs.names.size(); ++c)
@@ -319,11 +330,30 @@ int main(int argc, char** argv) {
       std::cout << "; interval " << p.lower << " " << p.upper << " open " << p.lowerOpen << p.upperOpen
                 << " truth " << truth << " covered " << (covered ? "yes" : "no");
     }
+    if (r0.design.best >= 0)
+      std::cout << "; design " << r0.design.rows[r0.design.best].experiment << " expected "
+                << r0.design.rows[r0.design.best].expectedDeltaBic << " asMeasured "
+                << r0.design.rows[0].expectedDeltaBic;
     std::cout << "\n";
     if (o["checkInterval"] != "0" && !covered) return 1;  // the strength's interval must hold the truth
-    if (o["expect"] == "ambiguous")  // the hidden effect among those tied
-      return std::find(r0.ambiguous.begin(), r0.ambiguous.end(), what) != r0.ambiguous.end() ? 0 : 1;
+    if (o["expect"] == "ambiguous") {  // the hidden effect among those tied, and a measurement proposed
+      if (std::find(r0.ambiguous.begin(), r0.ambiguous.end(), what) == r0.ambiguous.end() ||
+          r0.design.best < 0)
+        return 1;
+      if (o["followDesign"] == "0") return 0;
+      // The proposed measurement, made: the same hidden effect, data and
+      // model under that experiment, must be named
+      std::string cmd = "'" + std::string(argv[0]) + "' hidden " + what;
+      for (const auto& [key, value] : o)
+        if (key != "expect" && key != "experiment" && key != "followDesign" && key != "design" &&
+            key != "report" && key != "intervals")
+          cmd += " -" + key + " '" + value + "'";
+      cmd += " -intervals 0 -expect identified -experiment " + r0.design.rows[r0.design.best].experiment;
+      std::cout << "modelGapSynthetic: the proposed measurement: " << cmd << std::endl;
+      return std::system(cmd.c_str()) == 0 ? 0 : 1;
+    }
     if (named != what) return 1;
+    if (o["expect"] == "identified") return 0;  // no gap criterion
     if (what != "none" && !(after <= 0.5 * before)) return 1;
     return 0;
   } catch (const DataError& e) {

@@ -80,6 +80,30 @@ void strengthSection(std::ostream& md, const CandidateResult& c, double overdisp
   }
 }
 
+// Which measurement would separate the two best (experimentDesign.h)
+void designSection(std::ostream& md, const DesignResult& d, double threshold) {
+  md << "\n### Which measurement would separate " << d.a << " and " << d.b << "\n\n"
+     << "Both at their fits, simulated under other experiments; the expected dBIC between them is the "
+        "harder direction's chi2 of one against the other's noise-free prediction at the data's noise, "
+        "over the overdispersion (src/modelGap/experimentDesign.h).\n\n"
+     << "| experiment | what changes | expected chi2, " << d.a << " true | " << d.b
+     << " true | expected dBIC |\n| --- | --- | --- | --- | --- |\n";
+  for (size_t j = 0; j < d.rows.size(); ++j) {
+    const DesignRow& r = d.rows[j];
+    const bool best = static_cast<int>(j) == d.best;
+    md << "| " << (best ? "**" + r.experiment + "**" : r.experiment) << " | " << r.description << " | ";
+    if (r.ok)
+      md << fmt(r.ab, 4) << " | " << fmt(r.ba, 4) << " | " << fmt(r.expectedDeltaBic, 4) << " |\n";
+    else
+      md << "failed: " << r.message << " | | |\n";
+  }
+  if (d.best >= 0)
+    md << "\nRecommended: **" << d.rows[d.best].experiment << "** (" << d.rows[d.best].description
+       << "), expected dBIC " << fmt(d.rows[d.best].expectedDeltaBic, 4)
+       << (d.rows[d.best].expectedDeltaBic > threshold ? ", above" : ", still below") << " the threshold "
+       << threshold << ".\n";
+}
+
 }  // namespace
 
 void writeReport(const std::string& dir, const Observations& obs, const WorkflowResult& r,
@@ -150,6 +174,7 @@ void writeReport(const std::string& dir, const Observations& obs, const Workflow
     md << "\nAn uncertainty +- inf: the misfit's curvature there is not positive definite (a "
           "parameter at its bound, or the misfit flat or not smooth in it; fit.h).\n";
     if (rr.named >= 0) strengthSection(md, rr.ranking[rr.named], rr.overdispersion);
+    if (!rr.design.rows.empty()) designSection(md, rr.design, opt.bicThreshold);
     md << "\nExpected signatures:\n\n";
     for (const CandidateResult& c : rr.ranking) md << "- " << c.effect.name << ": " << c.effect.signature << "\n";
     md << "\n### Gap before and after (mean over observables, phase \"all\")\n\n"

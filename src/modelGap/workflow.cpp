@@ -219,6 +219,24 @@ WorkflowResult runWorkflow(const Observations& obsIn, const CompressionSetup& se
         rr.named >= 0 ? analyseGap(obs, rr.ranking[0].fit.series, rr.ranking[0].fit.offset, rr.phases)
                       : rr.gapCalibrated;
     rr.verdict = decision.verdict;
+    if ((!rr.ambiguous.empty() || opt.designAlways) && rr.ranking.size() > 1 &&
+        rr.ranking[0].status == "ok" && rr.ranking[1].status == "ok" &&
+        rr.ranking[0].effect.type != "fluidForces" && rr.ranking[1].effect.type != "fluidForces") {
+      auto atFit = [&](const CandidateResult& c) {
+        ModelVariant v = base;
+        for (size_t k = 0; k < c.parameters.size() && k < c.fit.values.size(); ++k)
+          c.parameters[k].set(v, c.fit.values[k]);
+        return v;
+      };
+      rr.design = designExperiment(rr.ranking[0].effect.name, atFit(rr.ranking[0]), rr.ranking[1].effect.name,
+                                   atFit(rr.ranking[1]), shells.corrected ? shells.fine : shells.coarse, obs,
+                                   rr.overdispersion, opt.fit.maxOffset, opt.threads);
+      if (opt.verbose && rr.design.best >= 0)
+        std::cout << "modelGap: the measurement that would separate " << rr.design.a << " and " << rr.design.b
+                  << ": " << rr.design.rows[rr.design.best].experiment << " (expected dBIC "
+                  << rr.design.rows[rr.design.best].expectedDeltaBic << ", as measured "
+                  << rr.design.rows[0].expectedDeltaBic << ")" << std::endl;
+    }
     if (rr.named >= 0 && opt.intervals && rr.ranking[rr.named].effect.type != "fluidForces") {
       CandidateResult& c = rr.ranking[rr.named];
       const ModelFunction m = candidateSurrogate(setup, base, cal, c, shells.corrected);
@@ -269,6 +287,12 @@ std::string summary(const WorkflowResult& r) {
   for (size_t i = 0; i < r.rounds.size(); ++i) {
     const RoundResult& rr = r.rounds[i];
     o << "round " << i + 1 << " (" << rr.wallSeconds << " s): " << rr.verdict << "\n";
+    if (rr.design.best >= 0) {
+      o << "  to separate " << rr.design.a << " and " << rr.design.b << ", expected dBIC per experiment:";
+      for (const DesignRow& d : rr.design.rows)
+        o << " " << d.experiment << " " << (d.ok ? std::to_string(d.expectedDeltaBic) : "failed");
+      o << "; best " << rr.design.rows[rr.design.best].experiment << "\n";
+    }
     o << "  gap (RMSE beyond noise, mean over observables): as given " << overallGap(rr.gapOriginal)
       << ", recalibrated " << overallGap(rr.gapCalibrated) << ", after " << overallGap(rr.gapAfter) << "\n";
     for (const CandidateResult& c : rr.ranking) {

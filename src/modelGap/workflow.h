@@ -47,6 +47,10 @@
 // finer shell too rarely). The curvature's +- and the parameters'
 // correlation are reported beside it (fit.h).
 //
+// Which measurement would separate the two best candidates (when the
+// round is ambiguous, or always with designAlways): both at their fits,
+// under alternative experiments on the scoring shell (experimentDesign.h).
+//
 // Supporting evidence: each effect's own signature s = m(nominal strength)
 // - m(recalibrated) (the change the effect makes at its catalogue's
 // nominal value, NOT at the fitted one, so it is independent of the fit),
@@ -105,6 +109,7 @@
 #include <string>
 
 #include "effects.h"
+#include "experimentDesign.h"
 #include "fit.h"
 #include "gapAnalysis.h"
 #include "profile.h"
@@ -122,6 +127,7 @@ struct WorkflowOptions {
   int fineEvaluations = 12;                 // runs of the fine shell per fit (with a correction)
   std::vector<Phase> phases;                // empty: from the load schedule
   bool intervals = true;                    // profile-likelihood intervals of a named effect
+  bool designAlways = false;                // the separating measurement also when not ambiguous
   ProfileOptions profile;
   bool verbose = true;
   // The program's hooks (shellHooks.h): run a fluidForces effect's command
@@ -156,6 +162,7 @@ struct RoundResult {
   std::vector<CandidateResult> ranking;  // best first; failed/unavailable last
   int named = -1;                      // index in ranking, -1 = none
   std::vector<std::string> ambiguous;  // tied with the best, none named (decision.h)
+  DesignResult design;                 // which measurement separates the two best (rows empty: not run)
   std::string verdict;
   bool gapSignificant = false;
   std::vector<Phase> phases;           // data clock (calibrated offset)

@@ -3,7 +3,7 @@
 add_executable(modelGapTests
   modelGapDataTableTest.cpp modelGapSeriesTest.cpp modelGapFitTest.cpp
   modelGapEffectsTest.cpp modelGapWorkflowTest.cpp modelGapFlowDataTest.cpp
-  modelGapDecisionTest.cpp modelGapProfileTest.cpp)
+  modelGapDecisionTest.cpp modelGapProfileTest.cpp modelGapExperimentDesignTest.cpp)
 target_link_libraries(modelGapTests PRIVATE modelGap GTest::gtest_main)
 target_compile_definitions(modelGapTests PRIVATE
   MODELGAP_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}")
@@ -47,10 +47,12 @@ endforeach()
 
 # A weak effect the data cannot tell from another: prestress at 0.4 x its
 # nominal strength is as well explained by a stiffer bending (their dBIC
-# within the threshold), so the workflow must say "ambiguous" between them
-# and name neither (decision.h).
+# within the threshold), so the workflow must say "ambiguous" between them,
+# name neither (decision.h) and propose the measurement that would separate
+# them (experimentDesign.h); the same hidden prestress measured that way
+# must then be named (-followDesign 1).
 add_test(NAME modelGapHidden.prestress.x0.4.ambiguous
-         COMMAND modelGapSynthetic hidden prestress -strength 0.4 -expect ambiguous -seed 13
+         COMMAND modelGapSynthetic hidden prestress -strength 0.4 -expect ambiguous -followDesign 1 -seed 13
                  -noise 0.02 -dataVertices 1282 -threads 2 -maxEvaluations 24 -fineEvaluations 8
                  -intervals 0)
 set_tests_properties(modelGapHidden.prestress.x0.4.ambiguous PROPERTIES
