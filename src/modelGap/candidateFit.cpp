@@ -268,5 +268,55 @@ ModelFunction candidateSurrogate(const CompressionSetup& roundSetup, const Model
   };
 }
 
+void strengthIntervals(const Observations& obs, const Shells& shells, const ModelVariant& base,
+                       const std::vector<FreeParameter>& cal, double overdispersion,
+                       const WorkflowOptions& opt, CandidateResult& c) {
+  if (c.status != "ok" || c.effect.type == "fluidForces") return;
+  const ModelFunction m = candidateSurrogate(shells.coarse, base, cal, c, shells.corrected);
+  ProfileOptions po = opt.profile;
+  po.maxOffset = opt.fit.maxOffset;
+  // the shell's share: the same fit on the coarse shell alone
+  FitResult coarse;
+  if (shells.corrected) {
+    FitOptions fo = opt.fit;
+    fo.uncertainties = false;
+    coarse = fitParameters(obs, candidateSurrogate(shells.coarse, base, cal, c, false), c.parameters,
+                           c.fit.values, base, fo);
+  }
+  for (size_t k = cal.size(); k < c.parameters.size(); ++k) {
+    c.intervals.push_back(profileInterval(obs, m, c.parameters, c.fit.values, k, base, overdispersion, po,
+                                          opt.threads));
+    ProfileInterval& p = c.intervals.back();
+    if (coarse.ok) widen(p, c.parameters[k], std::abs(coarse.values[k] - c.fit.values[k]));
+    if (opt.verbose)
+      std::cout << "modelGap: " << c.parameters[k].name << " profile-likelihood interval " << describe(p) << " ("
+                << p.runs << " runs; the profile's " << p.profileLower << " to " << p.profileUpper
+                << ", widened by the shell's share " << p.modelError << ")" << std::endl;
+  }
+}
+
+DesignResult separatingMeasurement(const Observations& obs, const Shells& shells,
+                                   const ModelVariant& base, const CandidateResult& a,
+                                   const CandidateResult& b, double overdispersion,
+                                   const WorkflowOptions& opt) {
+  if (a.status != "ok" || b.status != "ok" || a.effect.type == "fluidForces" ||
+      b.effect.type == "fluidForces")
+    return {};
+  auto atFit = [&](const CandidateResult& c) {
+    ModelVariant v = base;
+    for (size_t k = 0; k < c.parameters.size() && k < c.fit.values.size(); ++k)
+      c.parameters[k].set(v, c.fit.values[k]);
+    return v;
+  };
+  const DesignResult d = designExperiment(a.effect.name, atFit(a), b.effect.name, atFit(b),
+                                          shells.corrected ? shells.fine : shells.coarse, obs,
+                                          overdispersion, opt.fit.maxOffset, opt.threads);
+  if (opt.verbose && d.best >= 0)
+    std::cout << "modelGap: the measurement that would separate " << d.a << " and " << d.b << ": "
+              << d.rows[d.best].experiment << " (expected dBIC " << d.rows[d.best].expectedDeltaBic
+              << ", as measured " << d.rows[0].expectedDeltaBic << ")" << std::endl;
+  return d;
+}
+
 }  // namespace detail
 }  // namespace modelGap

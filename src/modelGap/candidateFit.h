@@ -1,7 +1,8 @@
 // The fits of the discrepancy workflow's candidates (workflow.h): the DPD
 // step of a round, the discretisation correction between the two shells,
-// the fit on both shells and one candidate's fit with its scores. Internal
-// to src/modelGap (namespace detail).
+// the fit on both shells, one candidate's fit with its scores, a named
+// one's strength intervals and the measurement that separates two.
+// Internal to src/modelGap (namespace detail).
 #ifndef MODELGAP_CANDIDATEFIT_H
 #define MODELGAP_CANDIDATEFIT_H
 
@@ -55,6 +56,21 @@ CandidateResult runCandidate(const Observations& obs, const Shells& shells,
 ModelFunction candidateSurrogate(const CompressionSetup& roundSetup, const ModelVariant& base,
                                  const std::vector<FreeParameter>& cal, const CandidateResult& c,
                                  bool corrected);
+
+// The named candidate's profile-likelihood intervals (profile.h) on its
+// surrogate, widened by the shell's share: the estimate's shift from the
+// same fit on the coarse shell alone (workflow.h); nothing for fluidForces
+void strengthIntervals(const Observations& obs, const Shells& shells, const ModelVariant& base,
+                       const std::vector<FreeParameter>& cal, double overdispersion,
+                       const WorkflowOptions& opt, CandidateResult& c);
+
+// The experiment that would separate candidates a and b, each at its fit,
+// on the scoring shell (experimentDesign.h); no rows unless both ran and
+// neither is fluidForces
+DesignResult separatingMeasurement(const Observations& obs, const Shells& shells,
+                                   const ModelVariant& base, const CandidateResult& a,
+                                   const CandidateResult& b, double overdispersion,
+                                   const WorkflowOptions& opt);
 
 }  // namespace detail
 }  // namespace modelGap

@@ -219,48 +219,10 @@ WorkflowResult runWorkflow(const Observations& obsIn, const CompressionSetup& se
         rr.named >= 0 ? analyseGap(obs, rr.ranking[0].fit.series, rr.ranking[0].fit.offset, rr.phases)
                       : rr.gapCalibrated;
     rr.verdict = decision.verdict;
-    if ((!rr.ambiguous.empty() || opt.designAlways) && rr.ranking.size() > 1 &&
-        rr.ranking[0].status == "ok" && rr.ranking[1].status == "ok" &&
-        rr.ranking[0].effect.type != "fluidForces" && rr.ranking[1].effect.type != "fluidForces") {
-      auto atFit = [&](const CandidateResult& c) {
-        ModelVariant v = base;
-        for (size_t k = 0; k < c.parameters.size() && k < c.fit.values.size(); ++k)
-          c.parameters[k].set(v, c.fit.values[k]);
-        return v;
-      };
-      rr.design = designExperiment(rr.ranking[0].effect.name, atFit(rr.ranking[0]), rr.ranking[1].effect.name,
-                                   atFit(rr.ranking[1]), shells.corrected ? shells.fine : shells.coarse, obs,
-                                   rr.overdispersion, opt.fit.maxOffset, opt.threads);
-      if (opt.verbose && rr.design.best >= 0)
-        std::cout << "modelGap: the measurement that would separate " << rr.design.a << " and " << rr.design.b
-                  << ": " << rr.design.rows[rr.design.best].experiment << " (expected dBIC "
-                  << rr.design.rows[rr.design.best].expectedDeltaBic << ", as measured "
-                  << rr.design.rows[0].expectedDeltaBic << ")" << std::endl;
-    }
-    if (rr.named >= 0 && opt.intervals && rr.ranking[rr.named].effect.type != "fluidForces") {
-      CandidateResult& c = rr.ranking[rr.named];
-      const ModelFunction m = candidateSurrogate(setup, base, cal, c, shells.corrected);
-      ProfileOptions po = opt.profile;
-      po.maxOffset = opt.fit.maxOffset;
-      // the shell's share: the same fit on the coarse shell alone
-      FitResult coarse;
-      if (shells.corrected) {
-        FitOptions fo = opt.fit;
-        fo.uncertainties = false;
-        coarse = fitParameters(obs, candidateSurrogate(setup, base, cal, c, false), c.parameters,
-                               c.fit.values, base, fo);
-      }
-      for (size_t k = cal.size(); k < c.parameters.size(); ++k) {
-        c.intervals.push_back(profileInterval(obs, m, c.parameters, c.fit.values, k, base,
-                                              rr.overdispersion, po, opt.threads));
-        if (coarse.ok) widen(c.intervals.back(), c.parameters[k], std::abs(coarse.values[k] - c.fit.values[k]));
-        if (opt.verbose)
-          std::cout << "modelGap: " << c.parameters[k].name << " profile-likelihood interval "
-                    << describe(c.intervals.back()) << " (" << c.intervals.back().runs << " runs; the profile's "
-                    << c.intervals.back().profileLower << " to " << c.intervals.back().profileUpper
-                    << ", widened by the shell's share " << c.intervals.back().modelError << ")" << std::endl;
-      }
-    }
+    if ((!rr.ambiguous.empty() || opt.designAlways) && rr.ranking.size() > 1)
+      rr.design = separatingMeasurement(obs, shells, base, rr.ranking[0], rr.ranking[1], rr.overdispersion, opt);
+    if (rr.named >= 0 && opt.intervals)
+      strengthIntervals(obs, shells, base, cal, rr.overdispersion, opt, rr.ranking[rr.named]);
     rr.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     if (opt.verbose) std::cout << "modelGap: " << rr.verdict << std::endl;
     const int named = rr.named;
