@@ -5,14 +5,15 @@
 // Usage:
 //   modelGapSynthetic generate <effect|none> <data.dat> [options]
 //   modelGapSynthetic run <data.dat> [options]
-//   modelGapSynthetic hidden <effect|none> [options]   generate + run +
+//   modelGapSynthetic hidden <effect|none|effect+effect> [options]   generate + run +
 //       check: exit 0 if the hidden effect is named (none: nothing named)
 //       and the gap shrinks by at least half; with -expect ambiguous, if
 //       the round is ambiguous between the hidden effect and another and
 //       a measurement that would separate them is proposed (and with
 //       -followDesign 1, if the same hidden effect measured that way is
 //       named); with -expect identified, if it is named (no gap criterion:
-//       a weak effect's gap left is the shell's own error)
+//       a weak effect's gap left is the shell's own error); several
+//       effects a+b (with -rounds 2): exit 0 if each is named once
 //   modelGapSynthetic degrade <spheroid.dat> <data.dat> [options]   a
 //       spheroidFoam run's postProcessing/spheroid/<t>/spheroid.dat made
 //       into "measured" data as generate does (noise, clock offset; the
@@ -71,6 +72,9 @@ namespace {
 // effect or a value outside the candidate's bounds (it could not be fitted).
 bool hiddenVariant(const std::string& effect, ModelVariant& v, double s = 1) {
   if (effect == "none") return true;
+  const size_t plus = effect.find('+');  // several: a+b
+  if (plus != std::string::npos)
+    return hiddenVariant(effect.substr(0, plus), v, s) && hiddenVariant(effect.substr(plus + 1), v, s);
   for (const Effect& e : defaultCatalogue())
     if (e.name == effect && !e.parameters.empty() && !e.needsCore) {
       for (const FreeParameter& p : e.parameters) {
@@ -296,6 +300,21 @@ int main(int argc, char** argv) {
     // sqrt(mean over columns of max(RMSE_c^2 - sigma_c^2, 0)), phase "all";
     // the RMSE of a perfect model is the noise, not 0. The plain RMSE is
     // printed alongside.
+    if (what.find('+') != std::string::npos) {  // several hidden: each named once, in any order
+      std::vector<std::string> parts;
+      for (size_t a = 0, b; a <= what.size(); a = b + 1) {
+        b = std::min(what.find('+', a), what.size());
+        parts.push_back(what.substr(a, b - a));
+      }
+      std::string named;
+      for (const std::string& n : r.named) named += (named.empty() ? "" : ",") + n;
+      std::cout << "RESULT hidden " << what << " strength " << o["strength"] << " seed " << seed << " named "
+                << (named.empty() ? "none" : named) << "\n";
+      bool all = r.named.size() == parts.size();
+      for (const std::string& p : parts)
+        all = all && std::find(r.named.begin(), r.named.end(), p) != r.named.end();
+      return all ? 0 : 1;
+    }
     const RoundResult& r0 = r.rounds.front();
     const std::string named = r0.named >= 0          ? r0.ranking[r0.named].effect.name
                               : r0.ambiguous.empty() ? "none"

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 namespace modelGap {
@@ -172,6 +173,17 @@ ProfileInterval profileInterval(const Observations& obs, const ModelFunction& mo
   r.profileLower = r.lower, r.profileUpper = r.upper;
   r.ok = true;
   return r;
+}
+
+double chiSquareQuantile(double confidence) {
+  if (!(confidence > 0 && confidence < 1))
+    throw std::invalid_argument("a confidence level must lie strictly between 0 and 1");
+  double lo = 0, hi = 100;  // erf(sqrt(50)) = 1 to double precision
+  for (int k = 0; k < 200; ++k) {
+    const double q = 0.5 * (lo + hi);
+    (std::erf(std::sqrt(0.5 * q)) < confidence ? lo : hi) = q;
+  }
+  return 0.5 * (lo + hi);
 }
 
 void widen(ProfileInterval& p, const FreeParameter& par, double delta) {

@@ -70,6 +70,10 @@ ProfileInterval profileInterval(const Observations& obs, const ModelFunction& mo
                                 const ModelVariant& base, double overdispersion,
                                 const ProfileOptions& opt, int threads = 2);
 
+// The quantile q of chi-square(1) at confidence p in (0, 1): the root of
+// erf(sqrt(q / 2)) = p (3.84 at 0.95); std::invalid_argument outside
+double chiSquareQuantile(double confidence);
+
 // Widen the interval by a model-error allowance delta >= 0 on each side
 // (a bound on the estimate's shift, added linearly to the statistical
 // ends), clamped to the parameter's bounds (an end clamped is open)

@@ -1,5 +1,6 @@
 #include "report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -51,8 +52,13 @@ void writeSeries(const std::string& file, const Observations& obs, const std::ve
 void strengthSection(std::ostream& md, const CandidateResult& c, double overdispersion) {
   md << "\n### Strength of " << c.effect.name << "\n\n";
   if (c.intervals.empty()) md << "No profile-likelihood interval was computed.\n";
-  for (const ProfileInterval& p : c.intervals) {
-    md << "- " << p.parameter << ": best " << fmt(p.best) << ", interval " << describe(p)
+  const size_t first = c.parameters.size() - std::min(c.parameters.size(), c.intervals.size());
+  for (size_t q = 0; q < c.intervals.size(); ++q) {
+    const ProfileInterval& p = c.intervals[q];
+    md << "- " << p.parameter << ": best " << fmt(p.best);
+    if (first + q < c.fit.values.size() && p.best != c.fit.values[first + q])
+      md << " (the profile's minimum; the fit had stopped at " << fmt(c.fit.values[first + q]) << ")";
+    md << ", interval " << describe(p)
        << " (profile likelihood: the calibration refitted at each of " << p.points.size()
        << " points, chi2 rise " << fmt(p.level) << " = " << fmt(p.level / std::max(1.0, overdispersion))
        << " x the overdispersion; " << p.runs << " runs). The profile alone gives " << fmt(p.profileLower)

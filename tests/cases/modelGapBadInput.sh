@@ -4,7 +4,8 @@
 # data file with an unknown column, a missing column, an unknown unit,
 # time that does not increase, a NaN, an empty row; an effect whose bounds
 # exclude its default; an unknown effect type; a misspelt dictionary entry;
-# a negative fineEvaluations; phases from a column the data lack, or from
+# a negative fineEvaluations; a confidence outside (0, 1); an unknown
+# proposeMeasurement; phases from a column the data lack, or from
 # thresholds that do not increase.
 # Each run stops before the first model run (seconds).
 . "$(dirname "$0")/caseTestFunctions"
@@ -60,6 +61,10 @@ expectFailure "misspelt entry" system/modelGapDict 's/^bicThreshold/bicTreshold/
     "bicTreshold"
 expectFailure "negative fineEvaluations" system/modelGapDict 's/^fineEvaluations .*;/fineEvaluations -3;/' \
     "fineEvaluations" "must be >= 0"
+expectFailure "confidence of 95 (percent for a fraction)" system/modelGapDict 's/^confidence .*;/confidence 95;/' \
+    "confidence" "strictly between 0 and 1" "95"
+expectFailure "unknown proposeMeasurement" system/modelGapDict 's/^proposeMeasurement .*;/proposeMeasurement sometimes;/' \
+    "proposeMeasurement" "whenAmbiguous or always" "sometimes"
 expectFailure "phases from a missing column" system/modelGapDict \
     's/^rounds .*/&\nphases { column centroidZ; thresholds (1e-3 2e-3); names (approach entry inside); }/' \
     "phases" "has no column 'centroidZ'"

@@ -161,3 +161,11 @@ TEST(modelGapProfile, WidenAddsTheAllowanceWithinTheBounds) {
   EXPECT_FALSE(p.upperOpen);
   EXPECT_DOUBLE_EQ(p.modelError, 1.0);
 }
+
+TEST(modelGapProfile, ChiSquareQuantileOfOneDegreeOfFreedom) {
+  EXPECT_NEAR(chiSquareQuantile(0.95), 3.841459, 1e-5);
+  EXPECT_NEAR(chiSquareQuantile(0.6826895), 1.0, 1e-5);  // one sigma
+  EXPECT_NEAR(chiSquareQuantile(0.99), 6.634897, 1e-5);
+  EXPECT_THROW(chiSquareQuantile(1.0), std::invalid_argument);
+  EXPECT_THROW(chiSquareQuantile(0.0), std::invalid_argument);
+}

@@ -72,6 +72,9 @@ Usage
         maxEvaluations | NLopt runs per fit                     | no  | 30
         modelErrorVertices | fine shell: the correction and the final fit (0: off) | no | 0
         fineEvaluations | runs of the fine shell per fit       | no  | 12
+        intervals    | profile-likelihood interval of a named effect's strength | no | true
+        confidence   | its confidence level, in (0, 1)          | no  | 0.95
+        proposeMeasurement | whenAmbiguous or always: the experiment that separates the two best | no | whenAmbiguous
         catalogue    | sub-dictionary of effects (readModelGapDict.H) | yes |
         phases       | { column thresholds names } phases from a position column of the data | no | from the schedule
     \endtable
@@ -179,6 +182,7 @@ int main(int argc, char *argv[])
             "data", "observables", "calibrate", "schedule", "sampleInterval",
             "bicThreshold", "rounds", "threads", "maxOffset",
             "maxEvaluations", "modelErrorVertices", "fineEvaluations",
+            "intervals", "confidence", "proposeMeasurement",
             "catalogue", "phases"
         })
     );
@@ -243,6 +247,27 @@ int main(int argc, char *argv[])
     opt.fit.maxEvaluations = gapDict.getOrDefault<label>("maxEvaluations", 30);
     opt.modelErrorVertices = gapDict.getOrDefault<label>("modelErrorVertices", 0);
     opt.fineEvaluations = gapDict.getOrDefault<label>("fineEvaluations", 12);
+    opt.intervals = gapDict.getOrDefault<bool>("intervals", true);
+    {
+        const scalar p = gapDict.getOrDefault<scalar>("confidence", 0.95);
+        if (!(p > 0 && p < 1))
+        {
+            FatalIOErrorInFunction(gapDict)
+                << "Entry 'confidence' must lie strictly between 0 and 1, got "
+                << p << exit(FatalIOError);
+        }
+        opt.profile.quantile = modelGap::chiSquareQuantile(p);
+    }
+    {
+        const word w = gapDict.getOrDefault<word>("proposeMeasurement", "whenAmbiguous");
+        if (w != "whenAmbiguous" && w != "always")
+        {
+            FatalIOErrorInFunction(gapDict)
+                << "Entry 'proposeMeasurement': expected whenAmbiguous or always, got "
+                << w << exit(FatalIOError);
+        }
+        opt.designAlways = w == "always";
+    }
     if (opt.modelErrorVertices < 0 || opt.fineEvaluations < 0)
     {
         FatalIOErrorInFunction(gapDict)
