@@ -4,7 +4,8 @@
 # workflow must name adhesion and at least halve the gap beyond the noise;
 # this also checks that the case's constant/spheroidProperties describes
 # the same shell as the synthetic data (a 4.2 x lighter shell made it name
-# bending rigidity). About 1 min on 2 cores.
+# bending rigidity), and that the strength's interval holds the hidden
+# value. About 1.5 min on 2 cores.
 . "$(dirname "$0")/caseTestFunctions"
 
 base=$(copyTutorial modelGap modelGap.tutorial)
@@ -21,3 +22,11 @@ assertLess "$after" "$(awk -v b="$before" 'BEGIN { print 0.5*b }')" \
 [ -f modelGap/report.md ] && [ -f modelGap/constant/spheroidProperties ] \
     || fail "no modelGap/report.md or modelGap/constant/spheroidProperties"
 pass "report and updated dictionary written"
+# The strength: a profile-likelihood interval of the named adhesion that
+# holds the hidden 60 Pa (modelGapSynthetic's nominal; src/modelGap/profile.h)
+line=$(grep -m1 'adhesion.stress profile-likelihood interval' $log) || fail "no strength interval in $log"
+read -r lo hi <<< "$(echo "$line" | sed 's/.*interval \[\(open at \)\{0,1\}\([^,]*\), \(open at \)\{0,1\}\([^]]*\)\].*/\2 \4/')"
+awk -v l="$lo" -v h="$hi" 'BEGIN { exit !(l <= 60 && 60 <= h) }' \
+    || fail "the interval [$lo, $hi] Pa misses the hidden 60 Pa: $line"
+grep -q '^### Strength of adhesion' modelGap/report.md || fail "no strength section in the report"
+pass "adhesion's interval [$lo, $hi] Pa holds the hidden 60 Pa"

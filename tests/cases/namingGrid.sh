@@ -14,7 +14,7 @@ cd "$dir" || fail "no $dir"
 
 cat > made-up.txt <<'EOF'
 RESULT hidden prestress strength 0.4 seed 13 named ambiguous between membraneViscosity,prestress gap beyond the known noise 1 -> 1 ratio 1; RMSE 1 -> 1 ratio 1
-RESULT hidden prestress strength 1 seed 13 named prestress gap beyond the known noise 1 -> 0.3 ratio 0.3; RMSE 1 -> 0.3 ratio 0.3; interval 0.5 2 open 00 truth 1 covered yes
+RESULT hidden prestress strength 1 seed 13 named prestress gap beyond the known noise 1 -> 0.3 ratio 0.3; RMSE 1 -> 0.3 ratio 0.3; interval 0.5 2 open 00 truth 1 covered yes noise 0.02 vertices 1282
 RESULT hidden prestress strength 2.5 seed 13 named prestress gap beyond the known noise 1 -> 0.3 ratio 0.3; RMSE 1 -> 0.3 ratio 0.3; interval 0.5 2 open 01 truth 2.5 covered no
 RESULT hidden adhesion strength 1 seed 13 named none gap beyond the known noise 1 -> 1 ratio 1; RMSE 1 -> 1 ratio 1
 RESULT hidden none strength 1 seed 16 named bendingRigidity gap beyond the known noise 1 -> 1 ratio 1; RMSE 1 -> 1 ratio 1
@@ -33,6 +33,8 @@ echo "$out" | grep -q '^Named right: 3 of 6 (50 %); false alarms in no-effect da
 echo "$out" | grep -q 'x2.5: prestress | 2 of 3 | 1 of 2 (1) |$' || fail "prestress intervals"
 echo "$out" | grep -q '^Strength intervals .*: 1 of 2 hold the truth; 1 of them closed at both ends$' \
     || fail "the intervals' line"
+echo "$out" | grep -q '^| prestress | 2.5 |  |  | \[0.5, open at 2\] | 2.5 | no |$' || fail "an interval's row"
+echo "$out" | grep -q '^| prestress | 1 | 0.02 | 1282 | \[0.5, 2\] | 1 | yes |$' || fail "an interval's row"
 pass "-matrix counts the made-up verdicts and intervals"
 
 # A stand-in for modelGapSynthetic: names the hidden effect at strength 1,
