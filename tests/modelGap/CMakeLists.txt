@@ -18,13 +18,16 @@ gtest_discover_tests(modelGapTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 # nominal strength it is no larger than that shell's own error against the
 # finer one (tutorials/modelGap/README.md). Fewer runs per fit than the
 # tutorial. Each test uses 2 threads (PROCESSORS 2); `ctest -LE hidden`
-# leaves them out.
+# leaves them out. A subset: the naming grid (tutorials/modelGap/
+# validation/namingGrid) covers the strengths, noise levels and shells
+# (wall friction and adhesion at 5 % noise from 642 vertices were CTests
+# until the set passed 10 min of wall time).
 foreach(case membraneViscosity:11:0.02:1282 prestress:13:0.02:1282
              wallFriction:14:0.02:1282 adhesion:15:0.02:1282
              bendingRigidity:17:0.02:1282 coreCompressibility:12:0.02:642
              none:16:0.02:1282 none:26:0.05:1282 none:27:0.01:1282
              membraneViscosity:21:0.05:642 bendingRigidity:22:0.05:642
-             prestress:23:0.05:642 wallFriction:24:0.05:642 adhesion:25:0.05:642)
+             prestress:23:0.05:642)
   string(REPLACE ":" ";" parts ${case})
   list(GET parts 0 effect)
   list(GET parts 1 seed)
