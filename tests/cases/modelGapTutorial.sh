@@ -5,7 +5,7 @@
 # this also checks that the case's constant/spheroidProperties describes
 # the same shell as the synthetic data (a 4.2 x lighter shell made it name
 # bending rigidity), and that the strength's interval holds the hidden
-# value. About 1.5 min on 2 cores.
+# value.
 . "$(dirname "$0")/caseTestFunctions"
 
 base=$(copyTutorial modelGap modelGap.tutorial)

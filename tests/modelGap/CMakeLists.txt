@@ -34,7 +34,7 @@ foreach(case membraneViscosity:11:0.02:1282 prestress:13:0.02:1282
   list(GET parts 2 noise)
   list(GET parts 3 dataVertices)
   # two of them also check the strength's interval (profile.h) against
-  # the truth; the others leave the interval out (it costs a fifth more)
+  # the truth; the others leave the interval out (its profile adds runs)
   if(case STREQUAL "membraneViscosity:11:0.02:1282" OR case STREQUAL "bendingRigidity:17:0.02:1282")
     set(interval -checkInterval 1)
   else()
