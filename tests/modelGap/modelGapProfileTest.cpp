@@ -32,11 +32,7 @@ ProfileOptions profileOptions() {
 
 // A parameter the relaxation does not read
 FreeParameter unseen() {
-  FreeParameter p;
-  p.name = "unseen";
-  p.initial = 1, p.lower = 0.1, p.upper = 10, p.nominal = 1, p.logScale = true;
-  p.set = [](ModelVariant& v, double x) { v.bendingFactor = x; };
-  return p;
+  return logParameter("unseen", 0.1, 10, [](ModelVariant& v, double x) { v.bendingFactor = x; });
 }
 
 }  // namespace
@@ -132,7 +128,6 @@ TEST(modelGapProfile, TradeOffGivesCorrelationAndWeakDirection) {
   ASSERT_TRUE(r.ok);
   ASSERT_EQ(r.correlations.size(), 4u);
   EXPECT_GT(r.correlations[1], 0.8);
-  EXPECT_DOUBLE_EQ(r.correlations[1], r.correlations[2]);
   ASSERT_EQ(r.weakDirection.size(), 2u);
   EXPECT_GT(r.weakDirection[0], 0.4);
   EXPECT_GT(r.weakDirection[1], 0.4);

@@ -6,6 +6,9 @@
 #define MODELGAP_TEST_RELAXATIONMODEL_H
 
 #include <cmath>
+#include <functional>
+#include <string>
+#include <utility>
 
 #include "counterRng.h"
 #include "fit.h"
@@ -51,21 +54,21 @@ inline Observations data(double A, double tau, double offset, double sigma, std:
   return o;
 }
 
-inline FreeParameter amplitude() {
+// A log-scale parameter of initial and nominal value 1 in (lower, upper)
+inline FreeParameter logParameter(const std::string& name, double lower, double upper,
+                                  std::function<void(ModelVariant&, double)> set) {
   FreeParameter p;
-  p.name = "A";
-  p.initial = 1, p.lower = 0.2, p.upper = 5, p.nominal = 1, p.logScale = true;
-  p.set = [](ModelVariant& v, double x) { v.shearModulusFactor = x; };
+  p.name = name;
+  p.initial = 1, p.lower = lower, p.upper = upper, p.nominal = 1, p.logScale = true;
+  p.set = std::move(set);
   return p;
+}
+inline FreeParameter amplitude() {
+  return logParameter("A", 0.2, 5, [](ModelVariant& v, double x) { v.shearModulusFactor = x; });
 }
 inline FreeParameter timeConstant() {
-  FreeParameter p;
-  p.name = "tau";
-  p.initial = 1, p.lower = 0.3, p.upper = 10, p.nominal = 1, p.logScale = true;
-  p.set = [](ModelVariant& v, double x) { v.membraneViscosityFactor = x; };
-  return p;
+  return logParameter("tau", 0.3, 10, [](ModelVariant& v, double x) { v.membraneViscosityFactor = x; });
 }
-
 
 }  // namespace modelGapTest
 
