@@ -17,9 +17,19 @@ foreach(part imagePipeline modelGap)
 endforeach()
 
 # OpenFOAM case tests: each tests/cases/<name>.sh, run after ./Allwmake.
+# A script that runs on 2 MPI ranks or 2 threads says so in a line
+# "# processors: 2": ctest -j 2 then runs it with no other test beside it
+# (PROCESSORS), since ranks that wait for each other on oversubscribed
+# cores spend most of the run waiting.
 file(GLOB CASE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.sh)
 foreach(script ${CASE_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME case.${name} COMMAND bash ${script})
-  set_tests_properties(case.${name} PROPERTIES LABELS case TIMEOUT 900)
+  file(STRINGS ${script} processorsLine REGEX "^# processors: [0-9]+")
+  set(processors 1)
+  if(processorsLine)
+    string(REGEX REPLACE "^# processors: ([0-9]+).*" "\\1" processors "${processorsLine}")
+  endif()
+  set_tests_properties(case.${name} PROPERTIES LABELS case TIMEOUT 900
+    PROCESSORS ${processors})
 endforeach()

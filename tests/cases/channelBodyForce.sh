@@ -2,6 +2,7 @@
 # spheroidFoam's body-force term on the plane channel: the steady profile
 # matches the analytical Poiseuille profile, serially and on 2 ranks
 # (decomposePar across the channel), and the two runs agree.
+# processors: 2   (2 MPI ranks; ctest gives them the 2 cores to themselves)
 . "$(dirname "$0")/caseTestFunctions"
 
 serial=$(copyTutorial channelBodyForce channelBodyForce.serial)

@@ -1,6 +1,6 @@
 #!/bin/bash
 # tutorials/spheroidConstriction on its coarse `-test` mesh (13k hexahedra),
-# ./Allrun-bareFlow -test [-parallel] (~2 min on 2 loaded cores):
+# ./Allrun-bareFlow -test [-parallel]:
 # - gmsh -> gmshToFoam -> checkMesh pass; patches inlet, outlet (patch) and
 #   walls (wall) with the analytical areas; every point inside the channel;
 #   the mesh volume equals the channel volume;
@@ -9,6 +9,7 @@
 #   rectangular-duct series; serial and 2 ranks agree;
 # - changing one channelDict entry (constrictionWidth) changes the mesh
 #   accordingly; an unknown entry is refused.
+# processors: 2   (2 MPI ranks; ctest gives them the 2 cores to themselves)
 . "$(dirname "$0")/caseTestFunctions"
 
 serial=$(copyTutorial spheroidConstriction constrictionMesh.serial)

@@ -6,6 +6,7 @@
 # results (kernel widths, support sizes, interpolated velocities and the
 # reconstructed spread force density) equal the serial ones to round-off.
 # Also: a marker outside the mesh stops both ranks with the FatalError.
+# processors: 2   (2 MPI ranks; ctest gives them the 2 cores to themselves)
 . "$(dirname "$0")/caseTestFunctions"
 . "$(dirname "$0")/immersedBoundaryCases/ibTestFunctions"
 

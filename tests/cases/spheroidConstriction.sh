@@ -14,6 +14,7 @@
 #   rate; momentum: the particles' momentum changes by the impulses of the
 #   fluid and the walls (momentum.dat) to round-off;
 # - serial and 2 ranks give the same mean-strain history.
+# processors: 2   (2 MPI ranks; ctest gives them the 2 cores to themselves)
 . "$(dirname "$0")/caseTestFunctions"
 
 serial=$(copyTutorial spheroidConstriction spheroidConstriction.serial)

@@ -7,6 +7,7 @@
 # the runs differ only by the linear solvers (tolerances 1e-12 on p, 1e-14
 # on U here): the spheroid positions agree to 1e-9 of the diameter and the
 # fluid velocity to 1e-8 of its maximum. About 40 s.
+# processors: 2   (2 MPI ranks; ctest gives them the 2 cores to themselves)
 . "$(dirname "$0")/caseTestFunctions"
 
 setUp() {
