@@ -119,6 +119,10 @@ Series simulateCompression(const CompressionSetup& s, const ModelVariant& v) {
   terms->force = u.toModel(dpd::Quantity::Force, s.force);
   terms->load = dpd::compressionLoad(shell.x, terms->force, s.contactFraction);
   for (const dpd::LoadPatch& lp : terms->load.patches) terms->sides.push_back(lp.direction);
+  if (v.contactTilt != 0)  // the X contacts' centres tilted towards +Z; sides keep the push
+    for (dpd::LoadPatch& lp : terms->load.patches)
+      if (lp.direction.x() != 0)
+        lp.direction = dpd::Vec3(lp.direction.x() * std::cos(v.contactTilt), 0, std::sin(v.contactTilt));
   terms->scratch.resize(3, nv);
   const double areaPerVertex = p.areaTotal / nv;  // model area
   // zeta [Pa s/m] A_v: a friction (force per velocity)
@@ -213,6 +217,11 @@ Series simulateCompression(const CompressionSetup& s, const ModelVariant& v) {
     out.values[c++].push_back(u.toSI(dpd::Quantity::Length, ext.x()));
     out.values[c++].push_back(u.toSI(dpd::Quantity::Length, ext.z()));
     out.values[c++].push_back(u.toSI(dpd::Quantity::Volume, dpd::signedVolume(cur)));
+    if (s.onSample) {
+      dpd::TriMesh si = cur;
+      si.x *= u.toSI(dpd::Quantity::Length, 1.0);
+      s.onSample(out.time.back(), si);
+    }
   };
   sample();
   for (long n = 1; n <= numSteps; ++n) {

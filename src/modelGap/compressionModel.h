@@ -38,6 +38,7 @@
 #ifndef MODELGAP_COMPRESSIONMODEL_H
 #define MODELGAP_COMPRESSIONMODEL_H
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,10 @@ struct ModelVariant {
   double surfaceTension = 0;   // T0 [N/m]
   double wallFriction = 0;     // zeta [Pa s/m]
   double adhesion = 0;         // sigma_a [Pa]
+  // [rad] NOT a catalogue effect (the generator's test of "unexplained",
+  // decision.h): the X contacts sit this angle above the equator, towards
+  // +Z (misaligned plates); the push stays along X
+  double contactTilt = 0;
 };
 
 struct CompressionSetup {
@@ -76,6 +81,9 @@ struct CompressionSetup {
   // A fit sets it once (the smallest stable step over the bounds) so that
   // every evaluation integrates with the same step.
   double timeStep = -1;
+  // Called at every sample with its time [s] and the shell in metres (the
+  // shapes a camera would film, synthetic.h); empty: none
+  std::function<void(double, const dpd::TriMesh&)> onSample;
 };
 
 // Time series of named observables on a common time base.

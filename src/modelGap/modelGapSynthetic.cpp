@@ -12,7 +12,10 @@
 //       a measurement that would separate them is proposed (and with
 //       -followDesign 1, if the same hidden effect measured that way is
 //       named); with -expect identified, if it is named (no gap criterion:
-//       a weak effect's gap left is the shell's own error); several
+//       a weak effect's gap left is the shell's own error); with
+//       -expect unexplained (an effect not in the catalogue, e.g.
+//       tiltedContact), if the round says "unexplained" (and with
+//       -expectHint <text>, its hint has the text); several
 //       effects a+b (with -rounds 2): exit 0 if each is named once
 //   modelGapSynthetic degrade <spheroid.dat> <data.dat> [options]   a
 //       spheroidFoam run's postProcessing/spheroid/<t>/spheroid.dat made
@@ -43,7 +46,8 @@
 // -checkInterval 0|1 (0; 1: hidden also fails unless it holds the truth),
 // -experiment <name> (asMeasured: data and model under an alternative of
 // experimentDesign.h), -design 0|1 (0: the separating measurement only
-// for an ambiguous round; 1: always).
+// for an ambiguous round; 1: always), -shapes <dir> (generate: also the
+// data run's shell at every frame, for spheroidRenderFrames; synthetic.h).
 
 
 #include <algorithm>
@@ -51,6 +55,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <string>
 
 #include "effects.h"
@@ -70,8 +75,14 @@ namespace {
 // catalogue's nominal value (s = 1: the nominal strength; for a factor
 // such as bending rigidity x 10, s = 2.5 gives x 25). False for an unknown
 // effect or a value outside the candidate's bounds (it could not be fitted).
+// tiltedContact is no catalogue effect: the X contacts 20 deg (at s = 1)
+// above the equator (compressionModel.h), for the test of "unexplained".
 bool hiddenVariant(const std::string& effect, ModelVariant& v, double s = 1) {
   if (effect == "none") return true;
+  if (effect == "tiltedContact") {
+    v.contactTilt = s * 20 * 3.14159265358979323846 / 180;
+    return true;
+  }
   const size_t plus = effect.find('+');  // several: a+b
   if (plus != std::string::npos)
     return hiddenVariant(effect.substr(0, plus), v, s) && hiddenVariant(effect.substr(plus + 1), v, s);
@@ -223,7 +234,8 @@ int main(int argc, char** argv) {
                                           {"positionNoise", "2e-6"}, {"strength", "1"},
                                           {"expect", "named"},     {"intervals", "1"},
                                           {"checkInterval", "0"},  {"experiment", "asMeasured"},
-                                          {"design", "0"},         {"followDesign", "0"}};
+                                          {"design", "0"},         {"followDesign", "0"},
+                                          {"shapes", ""},          {"expectHint", ""}};
   int a = 3;
   std::string out;
   if (mode == "generate" || mode == "degrade") {
@@ -239,8 +251,9 @@ int main(int argc, char** argv) {
     }
     o[k.substr(1)] = argv[++a];
   }
-  if (o["expect"] != "named" && o["expect"] != "ambiguous" && o["expect"] != "identified") {
-    std::cerr << "-expect " << o["expect"] << ": expected named, identified or ambiguous\n";
+  if (o["expect"] != "named" && o["expect"] != "ambiguous" && o["expect"] != "identified" &&
+      o["expect"] != "unexplained") {
+    std::cerr << "-expect " << o["expect"] << ": expected named, identified, ambiguous or unexplained\n";
     return 2;
   }
   try {
@@ -259,15 +272,24 @@ int main(int argc, char** argv) {
       CompressionSetup fine = experimentByName(smallShellSetup(std::stoi(o["dataVertices"]), seed),
                                                o["experiment"]).setup;
       fine.sampleInterval = 0.0025;
+      std::unique_ptr<ShapeSeriesWriter> shapes;
+      if (!o["shapes"].empty()) {
+        shapes = std::make_unique<ShapeSeriesWriter>(o["shapes"], so.clockOffset);
+        fine.onSample = [&shapes](double t, const dpd::TriMesh& m) { shapes->write(t, m); };
+      }
       data = syntheticData(fine, v, so, &knownSigma);
       data.file = "synthetic(" + what + ", seed " + o["seed"] + ")";
+      if (shapes) {
+        shapes->finish();
+        std::cout << "wrote " << o["shapes"] << "/shell.series: " << shapes->numFrames() << " shapes\n";
+      }
       if (mode == "generate") {
         writeDataTable(out, data, "synthetic compression data, hidden effect: see the generator");
         std::cout << "wrote " << out << "\n";
         return 0;
       }
     } else if (mode == "run") {
-      data = readDataTable(what);
+      data = readMeasuredData(what);
     } else {
       std::cerr << "unknown mode " << mode << "\n";
       return 2;
@@ -317,6 +339,7 @@ int main(int argc, char** argv) {
     }
     const RoundResult& r0 = r.rounds.front();
     const std::string named = r0.named >= 0          ? r0.ranking[r0.named].effect.name
+                              : r0.unexplained       ? "unexplained"
                               : r0.ambiguous.empty() ? "none"
                                                      : "ambiguous";
     auto excess = [&](const std::vector<WindowStats>& w) {
@@ -371,6 +394,8 @@ int main(int argc, char** argv) {
       std::cout << "modelGapSynthetic: the proposed measurement: " << cmd << std::endl;
       return std::system(cmd.c_str()) == 0 ? 0 : 1;
     }
+    if (o["expect"] == "unexplained")  // an effect not in the catalogue; -expectHint: a text of its hint
+      return named == "unexplained" && r0.gapShape.hint.find(o["expectHint"]) != std::string::npos ? 0 : 1;
     if (named != what) return 1;
     if (o["expect"] == "identified") return 0;  // no gap criterion
     if (what != "none" && !(after <= 0.5 * before)) return 1;

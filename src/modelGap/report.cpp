@@ -110,6 +110,27 @@ void designSection(std::ostream& md, const DesignResult& d, double threshold) {
        << threshold << ".\n";
 }
 
+// A significant gap no candidate closes (unexplainedGap.h): where it is
+// left and the residual's terms
+void unexplainedSection(std::ostream& md, const RoundResult& rr) {
+  const GapShape& g = rr.gapShape;
+  md << "\n### Unexplained gap\n\nThe best candidate leaves " << fmt(rr.gapLeft.left) << " of the recalibrated "
+     << "model's gap " << fmt(rr.gapLeft.calibrated) << " beyond the noise: more than half of it, and more than "
+     << "the model's own resolution error " << fmt(rr.gapLeft.floor) << " (the coarse-to-fine shell "
+     << "difference; src/modelGap/unexplainedGap.h). Hint: " << g.hint << ".\n\n"
+     << "Where (the best candidate's gap beyond the noise): phases";
+  for (const auto& p : g.phases) md << " " << p.first << " " << fmt(p.second) << ";";
+  md << " outline points";
+  for (size_t k = 0; k < g.points.size() && k < 3; ++k) md << " " << g.points[k].first << " " << fmt(g.points[k].second) << ";";
+  md << "\n\nThe recalibrated model's residual of the segment strains on the library g(t) h(theta) "
+     << "(sparse regression, SINDy; R^2 " << fmt(g.explained, 3) << "):\n\n"
+     << "| time term g | angular pattern h | coefficient [sigma] | share | pattern of a catalogue effect |\n"
+     << "| --- | --- | --- | --- | --- |\n";
+  for (const ResidualTerm& t : g.terms)
+    md << "| " << t.time << " | " << t.pattern << " | " << fmt(t.coefficient, 3) << " | " << fmt(t.share, 2)
+       << " | " << (t.asymmetric ? "**no**" : "yes") << " |\n";
+}
+
 }  // namespace
 
 void writeReport(const std::string& dir, const Observations& obs, const WorkflowResult& r,
@@ -125,7 +146,8 @@ void writeReport(const std::string& dir, const Observations& obs, const Workflow
   md << "...\n\nDecision rule: dBIC = BIC(recalibrated) - BIC(candidate) > " << opt.bicThreshold
      << " (\"very strong\", Kass & Raftery 1995) and a significant gap (z > 3) in some phase; "
         "a candidate within " << opt.bicThreshold << " of another makes the round ambiguous "
-        "(none named).\n";
+        "(none named); a significant gap that the best candidate does not close (it leaves more "
+        "than half of it, and more than the model's resolution error) is unexplained.\n";
   if (opt.modelErrorVertices > 0)
     md << "\nShells: every fit searches on the coarse shell plus the discretisation correction "
           "(RMS on " << obs.names[0] << " " << fmt(r.sigmaModel.empty() ? 0.0 : r.sigmaModel[0])
@@ -180,6 +202,7 @@ void writeReport(const std::string& dir, const Observations& obs, const Workflow
     md << "\nAn uncertainty +- inf: the misfit's curvature there is not positive definite (a "
           "parameter at its bound, or the misfit flat or not smooth in it; fit.h).\n";
     if (rr.named >= 0) strengthSection(md, rr.ranking[rr.named], rr.overdispersion);
+    if (rr.unexplained) unexplainedSection(md, rr);
     if (!rr.design.rows.empty()) designSection(md, rr.design, opt.bicThreshold);
     md << "\nExpected signatures:\n\n";
     for (const CandidateResult& c : rr.ranking) md << "- " << c.effect.name << ": " << c.effect.signature << "\n";

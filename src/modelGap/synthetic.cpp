@@ -1,8 +1,13 @@
 #include "synthetic.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
 
 #include "counterRng.h"
+#include "meshIO.h"
 
 namespace modelGap {
 
@@ -77,6 +82,38 @@ DataTable syntheticDataFrom(const Series& s, int numPoints, const SyntheticOptio
     t.cols.push_back(v);
   }
   return t;
+}
+
+namespace {
+std::string shapeFileName(int i) {
+  char name[32];
+  std::snprintf(name, sizeof name, "shell_%04d.off", i);
+  return name;
+}
+}  // namespace
+
+ShapeSeriesWriter::ShapeSeriesWriter(const std::string& dir, double clockOffset)
+    : dir_(dir), clockOffset_(clockOffset) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw dpd::InputError(dir + ": cannot create the shapes' folder (" + ec.message() + ")");
+}
+
+void ShapeSeriesWriter::write(double time, const dpd::TriMesh& shell) {
+  dpd::writeOFF(shell, dir_ + "/" + shapeFileName(numFrames()));
+  times_.push_back(time + clockOffset_);
+}
+
+void ShapeSeriesWriter::finish() const {
+  const std::string path = dir_ + "/shell.series";
+  std::ofstream out(path);
+  out << std::setprecision(12);
+  out << "{\n  \"file-series-version\" : \"1.0\",\n  \"files\" : [\n";
+  for (int i = 0; i < numFrames(); ++i)
+    out << "    { \"name\" : \"" << shapeFileName(i) << "\", \"time\" : " << times_[i] << " }"
+        << (i + 1 < numFrames() ? "," : "") << "\n";
+  out << "  ]\n}\n";
+  if (!out) throw dpd::InputError(path + ": cannot write");
 }
 
 }  // namespace modelGap

@@ -54,6 +54,24 @@ DataTable syntheticData(const CompressionSetup& fine, const ModelVariant& hidden
 DataTable syntheticDataFrom(const Series& s, int numPoints, const SyntheticOptions& opt,
                             std::vector<double>* sigma = nullptr);
 
+// The shapes of a synthetic run as a camera would film them (the input of
+// spheroidRenderFrames, src/imagePipeline): CompressionSetup::onSample
+// writes dir/shell_<i>.off (metres) at every sample and finish() the
+// series dir/shell.series (ParaView's .series JSON: name, time), its time
+// the data's, the model's + clockOffset [s]. InputError (dpdCore) if dir
+// cannot be written.
+class ShapeSeriesWriter {
+ public:
+  ShapeSeriesWriter(const std::string& dir, double clockOffset);
+  void write(double time, const dpd::TriMesh& shell);
+  void finish() const;
+  int numFrames() const { return static_cast<int>(times_.size()); }
+ private:
+  std::string dir_;
+  double clockOffset_;
+  std::vector<double> times_;
+};
+
 }  // namespace modelGap
 
 #endif

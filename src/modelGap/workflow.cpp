@@ -212,7 +212,17 @@ WorkflowResult runWorkflow(const Observations& obsIn, const CompressionSetup& se
       for (std::thread& t : up) t.join();
     }
 
-    const RoundDecision decision = decideRound(rr.ranking, opt.bicThreshold, rr.gapSignificant);
+    const bool bestOk = !rr.ranking.empty() && rr.ranking[0].status == "ok";
+    rr.gapBest = bestOk ? analyseGap(obs, rr.ranking[0].fit.series, rr.ranking[0].fit.offset, rr.phases)
+                        : rr.gapCalibrated;
+    rr.gapLeft.calibrated = overallGap(rr.gapCalibrated);
+    rr.gapLeft.left = overallGap(rr.gapBest);
+    rr.gapLeft.floor = shells.corrected ? resolutionFloor(obs, corrCalibrated, rr.calibrated.offset) : 0.0;
+    const RoundDecision decision =
+        decideRound(rr.ranking, opt.bicThreshold, rr.gapSignificant, rr.gapLeft);
+    rr.unexplained = decision.unexplained;
+    if (rr.unexplained)
+      rr.gapShape = describeGap(obs, rr.gapBest, rr.calibrated.series, rr.calibrated.offset, setup.schedule);
     rr.named = decision.named;
     for (int j : decision.ambiguous) rr.ambiguous.push_back(rr.ranking[j].effect.name);
     rr.gapAfter =
@@ -249,6 +259,13 @@ std::string summary(const WorkflowResult& r) {
   for (size_t i = 0; i < r.rounds.size(); ++i) {
     const RoundResult& rr = r.rounds[i];
     o << "round " << i + 1 << " (" << rr.wallSeconds << " s): " << rr.verdict << "\n";
+    if (rr.unexplained) {
+      o << "  unexplained gap: " << rr.gapShape.hint << "\n  residual terms (SINDy, R^2 "
+        << rr.gapShape.explained << "):";
+      for (const ResidualTerm& t : rr.gapShape.terms)
+        o << " " << t.time << " x " << t.pattern << " " << t.share;
+      o << "\n";
+    }
     if (rr.design.best >= 0) {
       o << "  to separate " << rr.design.a << " and " << rr.design.b << ", expected dBIC per experiment:";
       for (const DesignRow& d : rr.design.rows)

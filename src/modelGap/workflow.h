@@ -13,7 +13,12 @@
 // is significant somewhere (gapAnalysis.h: z > 3 in a phase), AND no other
 // candidate is within bicThreshold of it (else "ambiguous between A and B",
 // none named); otherwise "no significant missing effect" (decision.h). The
-// runner-up and its distance are reported. AIC is reported alongside.
+// runner-up and its distance are reported. AIC is reported alongside. A
+// significant gap the best candidate does not close is "unexplained"
+// besides (decision.h; unexplainedGap.h: where the gap is left and a hint
+// of its shape): with none named it replaces "no significant missing
+// effect"; a named effect is kept, so that the next round can explain
+// the rest.
 // Overdispersion: when even the best-fitting model (calibrated or any
 // candidate) has chi2/dof = c > 1, every chi2 is divided by c before the
 // scores (quasi-likelihood QBIC, fit.h): the residual is then not only the
@@ -108,11 +113,13 @@
 #include <functional>
 #include <string>
 
+#include "decision.h"
 #include "effects.h"
 #include "experimentDesign.h"
 #include "fit.h"
 #include "gapAnalysis.h"
 #include "profile.h"
+#include "unexplainedGap.h"
 
 namespace modelGap {
 
@@ -162,11 +169,14 @@ struct RoundResult {
   std::vector<CandidateResult> ranking;  // best first; failed/unavailable last
   int named = -1;                      // index in ranking, -1 = none
   std::vector<std::string> ambiguous;  // tied with the best, none named (decision.h)
+  bool unexplained = false;            // a significant gap the best candidate does not close (decision.h)
+  GapLeft gapLeft;                     // what the best candidate leaves of the gap
+  GapShape gapShape;                   // where and what shape, if unexplained (unexplainedGap.h)
   DesignResult design;                 // which measurement separates the two best (rows empty: not run)
   std::string verdict;
   bool gapSignificant = false;
   std::vector<Phase> phases;           // data clock (calibrated offset)
-  std::vector<WindowStats> gapOriginal, gapCalibrated, gapAfter;
+  std::vector<WindowStats> gapOriginal, gapCalibrated, gapAfter, gapBest;  // gapBest: the best candidate's
   double timeStep = 0;                 // [s]
   double wallSeconds = 0;
 };

@@ -3,7 +3,8 @@
 add_executable(modelGapTests
   modelGapDataTableTest.cpp modelGapSeriesTest.cpp modelGapFitTest.cpp
   modelGapEffectsTest.cpp modelGapWorkflowTest.cpp modelGapFlowDataTest.cpp
-  modelGapDecisionTest.cpp modelGapProfileTest.cpp modelGapExperimentDesignTest.cpp)
+  modelGapDecisionTest.cpp modelGapProfileTest.cpp modelGapExperimentDesignTest.cpp
+  modelGapUnexplainedTest.cpp)
 target_link_libraries(modelGapTests PRIVATE modelGap GTest::gtest_main)
 target_compile_definitions(modelGapTests PRIVATE
   MODELGAP_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}")
@@ -20,14 +21,14 @@ gtest_discover_tests(modelGapTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 # tutorial. Each test uses 2 threads (PROCESSORS 2); `ctest -LE hidden`
 # leaves them out. A subset: the naming grid (tutorials/modelGap/
 # validation/namingGrid) covers the strengths, noise levels and shells
-# (wall friction and adhesion at 5 % noise from 642 vertices were CTests
-# until the set passed 10 min of wall time).
+# (wall friction, adhesion, bending rigidity and prestress at 5 % noise
+# from 642 vertices, and no effect at 5 % noise, were CTests until the
+# set, with the tests below, passed 10 min of wall time).
 foreach(case membraneViscosity:11:0.02:1282 prestress:13:0.02:1282
              wallFriction:14:0.02:1282 adhesion:15:0.02:1282
              bendingRigidity:17:0.02:1282 coreCompressibility:12:0.02:642
-             none:16:0.02:1282 none:26:0.05:1282 none:27:0.01:1282
-             membraneViscosity:21:0.05:642 bendingRigidity:22:0.05:642
-             prestress:23:0.05:642)
+             none:16:0.02:1282 none:27:0.01:1282
+             membraneViscosity:21:0.05:642)
   string(REPLACE ":" ";" parts ${case})
   list(GET parts 0 effect)
   list(GET parts 1 seed)
@@ -59,4 +60,27 @@ add_test(NAME modelGapHidden.prestress.x0.4.ambiguous
                  -noise 0.02 -dataVertices 1282 -threads 2 -maxEvaluations 24 -fineEvaluations 8
                  -intervals 0)
 set_tests_properties(modelGapHidden.prestress.x0.4.ambiguous PROPERTIES
+  LABELS "hidden" TIMEOUT 600 PROCESSORS 2)
+
+# An effect that is not in the catalogue: the X contacts 20 deg above the
+# equator (tiltedContact, modelGapSynthetic.cpp). No candidate closes its
+# gap, so the round must say "unexplained", name none, and its hint must
+# find the residual antisymmetric along the camera's horizontal, the
+# pattern no catalogue effect makes (unexplainedGap.h).
+add_test(NAME modelGapHidden.tiltedContact.unexplained
+         COMMAND modelGapSynthetic hidden tiltedContact -expect unexplained
+                 -expectHint "antisymmetric along the image horizontal u" -seed 13
+                 -noise 0.02 -dataVertices 1282 -threads 2 -maxEvaluations 24 -fineEvaluations 8
+                 -intervals 0)
+set_tests_properties(modelGapHidden.tiltedContact.unexplained PROPERTIES
+  LABELS "hidden" TIMEOUT 600 PROCESSORS 2)
+
+# Two effects at once (-rounds 2): membrane viscosity and bending rigidity
+# hidden together. Round 1 names one, and the gap it leaves is still
+# unexplained; round 2 must name the other (each once, in either order).
+add_test(NAME modelGapHidden.membraneViscosity+bendingRigidity
+         COMMAND modelGapSynthetic hidden membraneViscosity+bendingRigidity -rounds 2 -seed 13
+                 -noise 0.02 -dataVertices 1282 -threads 2 -maxEvaluations 24 -fineEvaluations 8
+                 -intervals 0)
+set_tests_properties(modelGapHidden.membraneViscosity+bendingRigidity PROPERTIES
   LABELS "hidden" TIMEOUT 600 PROCESSORS 2)

@@ -72,3 +72,38 @@ TEST(modelGapDecision, NothingNamedBelowTheThresholdOrWithoutASignificantGap) {
   EXPECT_TRUE(flat.ambiguous.empty());
   EXPECT_NE(flat.verdict.find("within the noise"), std::string::npos) << flat.verdict;
 }
+
+TEST(modelGapDecision, AGapTheBestLeavesAboveHalfAndAboveTheFloorIsUnexplained) {
+  GapLeft g;
+  g.calibrated = 0.02, g.left = 0.018, g.floor = 0.012;
+  const RoundDecision none = decideRound(ranking({{"a", 3}, {"b", 1}}), 10, true, g);
+  EXPECT_TRUE(none.unexplained);
+  EXPECT_EQ(none.named, -1);
+  EXPECT_NE(none.verdict.find("unexplained: a significant gap"), std::string::npos) << none.verdict;
+  EXPECT_NE(none.verdict.find("the best, a (dBIC 3), leaves 0.018"), std::string::npos) << none.verdict;
+  EXPECT_EQ(none.verdict.find("no significant missing effect"), std::string::npos) << none.verdict;
+  // a clear winner that closes only part: named (the next round may find
+  // the rest), and the rest called unexplained
+  const RoundDecision part = decideRound(ranking({{"a", 300}, {"b", 20}}), 10, true, g);
+  EXPECT_TRUE(part.unexplained);
+  EXPECT_EQ(part.named, 0);
+  EXPECT_NE(part.verdict.find("missing effect: a"), std::string::npos) << part.verdict;
+  EXPECT_NE(part.verdict.find("the gap it leaves is unexplained: 0.018"), std::string::npos) << part.verdict;
+}
+
+TEST(modelGapDecision, AGapClosedByHalfOrDownToTheFloorIsNotUnexplained) {
+  GapLeft half;
+  half.calibrated = 0.02, half.left = 0.0099, half.floor = 0.001;  // more than half closed
+  const RoundDecision h = decideRound(ranking({{"a", 300}, {"b", 20}}), 10, true, half);
+  EXPECT_FALSE(h.unexplained);
+  EXPECT_EQ(h.named, 0);
+  GapLeft floor;
+  floor.calibrated = 0.006, floor.left = 0.005, floor.floor = 0.0051;  // what is left is the model's resolution
+  const RoundDecision f = decideRound(ranking({{"a", 30}, {"b", 2}}), 10, true, floor);
+  EXPECT_FALSE(f.unexplained);
+  EXPECT_EQ(f.named, 0);
+  // no significant gap: never unexplained
+  GapLeft big;
+  big.calibrated = 0.02, big.left = 0.02;
+  EXPECT_FALSE(decideRound(ranking({{"a", 1}}), 10, false, big).unexplained);
+}

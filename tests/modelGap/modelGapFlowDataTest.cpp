@@ -98,3 +98,54 @@ TEST(modelGapFlowData, PhasesFromTheNoisyCentroid) {
   EXPECT_NEAR(p[3].start, 2.6, 0.0101);
   EXPECT_EQ(p[3].name, "exit");
 }
+
+namespace {
+// A spheroid.dat as spheroidImageStrain writes it: centroidY (along the
+// viewing direction) and volume nan in every row; with badRow >= 0 the
+// strain is nan in that row only
+std::string writeImageSpheroidDat(const std::string& name, int badRow) {
+  const std::string f = std::string(MODELGAP_TEST_DIR) + "/" + name;
+  std::ofstream out(f);
+  out << "# spheroid.dat: camera frames\n# column 1: time [s]\n# column 2: centroidY [m]  (nan)\n"
+      << "# column 3: centroidZ [m]\n# column 4: volume [m^3]  (nan)\n"
+      << "# column 5: meanStrain [-]\n# column 6: perimeter [m]\n# column 7: strain0 [-]\n";
+  for (int i = 0; i < 6; ++i)
+    out << 0.01 * i << " nan " << 1e-6 * i << " nan " << (i == badRow ? "nan" : std::to_string(0.01 * i))
+        << " 2.5e-4 " << 0.02 * i << "\n";
+  return f;
+}
+}  // namespace
+
+TEST(modelGapFlowData, ImageSpheroidDatLeavesOutTheUnmeasuredColumns) {
+  const std::string f = writeImageSpheroidDat("image-spheroid.dat", -1);
+  ASSERT_TRUE(isSpheroidDat(f));
+  const DataTable t = readMeasuredData(f);
+  ASSERT_EQ(t.numRows(), 6);
+  EXPECT_TRUE(t.has("strain"));
+  EXPECT_TRUE(t.has("segmentStrain0"));
+  EXPECT_TRUE(t.has("centroidZ"));
+  EXPECT_FALSE(t.has("centroidY"));   // nan throughout: not measured
+  EXPECT_FALSE(t.has("volume"));
+  EXPECT_FALSE(t.has("perimeter"));   // not a workflow column
+  EXPECT_DOUBLE_EQ(t.column("segmentStrain0")[5], 0.1);
+  EXPECT_DOUBLE_EQ(t.column("centroidZ")[3], 3e-6);  // SI as written
+}
+
+TEST(modelGapFlowData, ImageSpheroidDatWithANanAmongMeasuredValuesIsAnError) {
+  const std::string f = writeImageSpheroidDat("image-spheroid-bad.dat", 3);
+  try {
+    readMeasuredData(f);
+    FAIL() << "a nan in a measured column was accepted";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("'strain'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("row 4"), std::string::npos) << e.what();
+  }
+}
+
+TEST(modelGapFlowData, ATableWithAUnitHeaderIsNotASpheroidDat) {
+  const std::string f = std::string(MODELGAP_TEST_DIR) + "/table-not-spheroid.dat";
+  std::ofstream(f) << "# measured\ntime[ms] strain[%]\n0 0\n1 0.5\n2 1\n3 1.5\n4 2\n";
+  EXPECT_FALSE(isSpheroidDat(f));
+  const DataTable t = readMeasuredData(f);
+  EXPECT_DOUBLE_EQ(t.column("strain")[1], 0.005);
+}

@@ -60,7 +60,7 @@ Usage
     system/modelGapDict:
     \table
         Property     | Description                              | Required | Default
-        data         | measured data file (dataTable.h format)  | yes |
+        data         | measured data file (dataTable.h, spheroidDat.h) | yes |
         observables  | columns to compare                       | no  | all the model has
         calibrate    | existing entries to recalibrate          | no  | (shearModulus)
         schedule     | { loadStart loadEnd releaseStart releaseEnd endTime } [s] | yes |
@@ -78,6 +78,11 @@ Usage
         catalogue    | sub-dictionary of effects (readModelGapDict.H) | yes |
         phases       | { column thresholds names } phases from a position column of the data | no | from the schedule
     \endtable
+
+    Data: a table whose header names every column and its unit
+    (dataTable.h), or a spheroid.dat as the solvers write it or as
+    spheroidImageStrain measures it from camera frames (spheroidDat.h; the
+    columns an image cannot give, written as nan, are left out).
 
     Phases: by default those of the load schedule (approach, loading, hold,
     release, recovery). For data of a passage through a constriction, from
@@ -104,6 +109,7 @@ Usage
 #include "spheroidProperties.H"
 
 #include "dataTable.h"
+#include "spheroidDat.h"
 #include "report.h"
 #include "workflow.h"
 #include "shellHooks.h"
@@ -282,7 +288,7 @@ int main(int argc, char *argv[])
     modelGap::Observations obs;
     try
     {
-        const modelGap::DataTable t = modelGap::readDataTable(dataFile);
+        const modelGap::DataTable t = modelGap::readMeasuredData(dataFile);
         std::vector<std::string> names;
         for (const word& w : gapDict.getOrDefault<wordList>("observables", wordList()))
         {

@@ -1,0 +1,49 @@
+#!/bin/bash
+# The discrepancy workflow from camera frames, end to end (issue 25, item
+# 7): tutorials/modelGap ./Allrun -hidden membraneViscosity -frames. The
+# hidden run's shell is filmed by spheroidRenderFrames (1 um pixels, blur,
+# pixel noise, uneven light), measured by spheroidImageStrain, and its
+# spheroid.dat is spheroidModelGap's data as it stands, with no noise
+# added but the camera's. The workflow must name membrane viscosity and at
+# least halve the gap beyond the noise it estimates; the image strains
+# must follow the hidden run's own (its noise-free table) within the
+# camera's accuracy, so that the effect is found in the images, not
+# elsewhere.
+# processors: 2   (the workflow's 2 threads; ctest gives them the 2 cores)
+. "$(dirname "$0")/caseTestFunctions"
+
+for app in spheroidModelGap spheroidRenderFrames spheroidImageStrain modelGapSynthetic; do
+    command -v $app > /dev/null || fail "$app is not built (./Allwmake)"
+done
+base=$(copyTutorial modelGap modelGap.frames)
+cd "$base" || exit 1
+./Allrun -hidden membraneViscosity -frames > log.Allrun 2>&1 || fail "Allrun -frames failed (see $base/log.Allrun)"
+
+# The data are the camera's: spheroidImageStrain's file, every frame measured
+cmp -s data/measured.dat data/imageStrain/spheroid.dat || fail "data/measured.dat is not the image measurement"
+grep -q "0 not;" log.spheroidImageStrain || fail "frames not measured: $(grep -m1 frames log.spheroidImageStrain)"
+frames=$(grep -c '"name"' data/shapes/shell.series)
+rows=$(grep -vc '^#' data/measured.dat)
+[ "$rows" -eq "$frames" ] || fail "$rows measured rows for $frames filmed shapes"
+pass "$frames shapes filmed and measured from the images"
+
+# The image strain against the hidden run's exact one at the same times:
+# within 1 % strain (the camera's error, a pixel of an 80 px spheroid)
+read -r dMean dSeg <<< "$(awk '
+    FNR == 1 { file++ }
+    /^#/ { next }
+    file == 1 && /^time/ { next }
+    file == 1 { t[++n] = $1; e[n] = $2; s3[n] = $6; next }
+    { m++; d = $18 - e[m]; if (d < 0) d = -d; if (d > a) a = d
+      d = $26 - s3[m]; if (d < 0) d = -d; if (d > b) b = d }
+    END { print a + 0, b + 0 }' data/exact.dat data/measured.dat)"
+assertLess "$dMean" 0.01 "max |mean strain, image - hidden run|"
+assertLess "$dSeg" 0.01 "max |segment 3 strain, image - hidden run|"
+
+log=log.spheroidModelGap
+grep -q "missing effect: membraneViscosity" $log \
+    || fail "membrane viscosity not named from the frames: $(grep -m1 'round 1 (' $log)"
+pass "membrane viscosity named from the frames: $(grep -m1 'round 1 (' $log | sed 's/.*: missing/missing/')"
+read -r before after <<< "$(modelGapGaps $log)"
+assertLess "$after" "$(awk -v b="$before" 'BEGIN { print 0.5*b }')" \
+    "gap beyond the noise after (recalibrated $before)"
