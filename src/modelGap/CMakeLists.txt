@@ -6,7 +6,7 @@ find_library(NLOPT_LIBRARY NAMES nlopt REQUIRED)
 find_path(NLOPT_INCLUDE_DIR nlopt.hpp REQUIRED)
 
 file(GLOB MODELGAP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER MODELGAP_SOURCES EXCLUDE REGEX ".*/modelGap(Synthetic|ShellConvergence)\\.cpp$")
+list(FILTER MODELGAP_SOURCES EXCLUDE REGEX ".*/modelGap(Synthetic|SyntheticModes|ShellConvergence)\\.cpp$")
 add_library(modelGap SHARED ${MODELGAP_SOURCES})
 target_include_directories(modelGap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${NLOPT_INCLUDE_DIR})
 target_link_libraries(modelGap PUBLIC dpdCore ${NLOPT_LIBRARY} Threads::Threads)
@@ -18,7 +18,8 @@ endif()
 
 # Synthetic "measured" data with a hidden effect, and the whole workflow on
 # a data file, without OpenFOAM (tests, tutorials, quick studies).
-add_executable(modelGapSynthetic ${CMAKE_CURRENT_SOURCE_DIR}/modelGapSynthetic.cpp)
+add_executable(modelGapSynthetic ${CMAKE_CURRENT_SOURCE_DIR}/modelGapSynthetic.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/modelGapSyntheticModes.cpp)
 target_link_libraries(modelGapSynthetic PRIVATE modelGap)
 target_compile_options(modelGapSynthetic PRIVATE -Wall -Wextra)
 if(DEFINED ENV{FOAM_USER_APPBIN})
