@@ -17,10 +17,10 @@ foreach(part imagePipeline modelGap)
 endforeach()
 
 # OpenFOAM case tests: each tests/cases/<name>.sh, run after ./Allwmake.
-# A script that runs on 2 MPI ranks or 2 threads says so in a line
-# "# processors: 2": ctest -j 2 then runs it with no other test beside it
-# (PROCESSORS), since ranks that wait for each other on oversubscribed
-# cores spend most of the run waiting.
+# A script that runs on 2 MPI ranks says so in a line "# processors: 2":
+# ctest -j 2 then runs it with no other test beside it (PROCESSORS), since
+# ranks that wait for each other on oversubscribed cores spend most of the
+# run waiting. Threads that do not wait so (the modelGap tests') share.
 file(GLOB CASE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.sh)
 foreach(script ${CASE_TESTS})
   get_filename_component(name ${script} NAME_WE)

@@ -9,7 +9,6 @@
 # must follow the hidden run's own (its noise-free table) within the
 # camera's accuracy, so that the effect is found in the images, not
 # elsewhere.
-# processors: 2   (the workflow's 2 threads; ctest gives them the 2 cores)
 . "$(dirname "$0")/caseTestFunctions"
 
 for app in spheroidModelGap spheroidRenderFrames spheroidImageStrain modelGapSynthetic; do

@@ -7,7 +7,6 @@
 # clock offset for it, and shrink the gap beyond the noise by at least half;
 # the report must carry the passage's phases from the data's centroid.
 # Coarse shell only, 6 runs per fit.
-# processors: 2   (the workflow's 2 threads; ctest gives them the 2 cores)
 . "$(dirname "$0")/caseTestFunctions"
 
 base=$(copyTutorial modelGap modelGap.paper)

@@ -6,7 +6,6 @@
 # the same shell as the synthetic data (a 4.2 x lighter shell made it name
 # bending rigidity), and that the strength's interval holds the hidden
 # value.
-# processors: 2   (the workflow's 2 threads; ctest gives them the 2 cores)
 . "$(dirname "$0")/caseTestFunctions"
 
 base=$(copyTutorial modelGap modelGap.tutorial)
