@@ -40,9 +40,4 @@ assertLess "$dMean" 0.01 "max |mean strain, image - hidden run|"
 assertLess "$dSeg" 0.01 "max |segment 3 strain, image - hidden run|"
 
 log=log.spheroidModelGap
-grep -q "missing effect: membraneViscosity" $log \
-    || fail "membrane viscosity not named from the frames: $(grep -m1 'round 1 (' $log)"
-pass "membrane viscosity named from the frames: $(grep -m1 'round 1 (' $log | sed 's/.*: missing/missing/')"
-read -r before after <<< "$(modelGapGaps $log)"
-assertLess "$after" "$(awk -v b="$before" 'BEGIN { print 0.5*b }')" \
-    "gap beyond the noise after (recalibrated $before)"
+assertNamedAndGapHalved $log membraneViscosity

@@ -21,13 +21,7 @@ first=$(awk '!/^#/ && $1 ~ /^[-+0-9.eE]+$/ { print $1; exit }' data/measured.dat
 assertLess "$(awk -v t="$first" 'BEGIN { d = t - 0.1; print d < 0 ? -d : d }')" 1e-9 \
     "the data's clock starts at the 0.1 s offset ($first s)"
 
-grep -q "missing effect: fluidForces" $log \
-    || fail "fluidForces not named: $(grep -m1 'round 1 (' $log)"
-pass "fluidForces named: $(grep -m1 'round 1 (' $log | sed 's/.*: missing/missing/')"
-
-read -r before after <<< "$(modelGapGaps $log)"
-assertLess "$after" "$(awk -v b="$before" 'BEGIN { print 0.5*b }')" \
-    "gap beyond the noise after (recalibrated $before)"
+assertNamedAndGapHalved $log fluidForces
 
 # The flow candidate's clock offset: the data's 0.1 s, to half a frame (0.05 s)
 offset=$(awk -F'|' '$3 ~ /fluidForces/ { if (match($8, /clock offset [-0-9.e+]+ ms/)) {

@@ -13,12 +13,7 @@ command -v spheroidModelGap > /dev/null || fail "spheroidModelGap is not built (
 cd "$base" || exit 1
 ./Allrun > log.Allrun 2>&1 || fail "Allrun failed (see $base/log.Allrun)"
 log=log.spheroidModelGap
-grep -q "missing effect: adhesion" $log \
-    || fail "adhesion not named: $(grep -m1 'round 1 (' $log)"
-pass "adhesion named: $(grep -m1 'round 1 (' $log | sed 's/.*: missing/missing/')"
-read -r before after <<< "$(modelGapGaps $log)"
-assertLess "$after" "$(awk -v b="$before" 'BEGIN { print 0.5*b }')" \
-    "gap beyond the noise after (recalibrated $before)"
+assertNamedAndGapHalved $log adhesion
 [ -f modelGap/report.md ] && [ -f modelGap/constant/spheroidProperties ] \
     || fail "no modelGap/report.md or modelGap/constant/spheroidProperties"
 pass "report and updated dictionary written"
