@@ -142,40 +142,40 @@ GapShape describeGap(const Observations& obs, const std::vector<WindowStats>& ga
   for (int j = 0; j < numTerms; ++j)
     if (X.col(j).squaredNorm() > 0) keep.push_back(j);
   Eigen::VectorXd beta;
+  std::vector<std::string> described;  // describeTerm of out.terms, in their order
   for (int pass = 0; pass < numTerms && !keep.empty(); ++pass) {
     Eigen::MatrixXd Xk(X.rows(), keep.size());
     for (size_t j = 0; j < keep.size(); ++j) Xk.col(j) = X.col(keep[j]);
     beta = Xk.colPivHouseholderQr().solve(r);
+    std::vector<double> share(keep.size());
     std::vector<int> next;
-    for (size_t j = 0; j < keep.size(); ++j)
-      if (beta(j) * beta(j) * Xk.col(j).squaredNorm() >= minShare * rr) next.push_back(keep[j]);
-    if (next.size() == keep.size()) {
+    for (size_t j = 0; j < keep.size(); ++j) {
+      share[j] = beta(j) * beta(j) * Xk.col(j).squaredNorm() / rr;
+      if (share[j] >= minShare) next.push_back(keep[j]);
+    }
+    if (next.size() == keep.size()) {  // converged: the terms, largest share first
       out.explained = 1 - (r - Xk * beta).squaredNorm() / rr;
-      for (size_t j = 0; j < keep.size(); ++j)
-        out.terms.push_back({kTimeTerms[keep[j] / np], pat[keep[j] % np].name(),
-                             !pat[keep[j] % np].symmetric(), beta(j),
-                             beta(j) * beta(j) * Xk.col(j).squaredNorm() / rr});
+      std::vector<size_t> order(keep.size());
+      for (size_t j = 0; j < order.size(); ++j) order[j] = j;
+      std::stable_sort(order.begin(), order.end(), [&share](size_t a, size_t b) { return share[a] > share[b]; });
+      for (size_t j : order) {
+        const Pattern& p = pat[keep[j] % np];
+        out.terms.push_back({kTimeTerms[keep[j] / np], p.name(), !p.symmetric(), beta(j), share[j]});
+        described.push_back(describeTerm(out.terms.back(), p));
+        if (!p.symmetric()) out.asymmetricShare += share[j];
+      }
       break;
     }
     keep = next;
   }
-  std::stable_sort(out.terms.begin(), out.terms.end(),
-                   [](const ResidualTerm& a, const ResidualTerm& b) { return a.share > b.share; });
-  auto patternOf = [&pat](const ResidualTerm& t) {
-    for (const Pattern& p : pat)
-      if (p.name() == t.pattern) return p;
-    return pat[0];
-  };
-  for (const ResidualTerm& t : out.terms)
-    if (t.asymmetric) out.asymmetricShare += t.share;
   std::ostringstream h;
   if (out.terms.empty()) {
     h << "no term of the library explains " << minShare * 100 << " % of the residual";
   } else {
-    h << "the residual is mostly " << describeTerm(out.terms[0], patternOf(out.terms[0])) << " ("
+    h << "the residual is mostly " << described[0] << " ("
       << std::lround(100 * out.terms[0].share) << " % of it)";
     if (out.terms.size() > 1)
-      h << "; then " << describeTerm(out.terms[1], patternOf(out.terms[1])) << " ("
+      h << "; then " << described[1] << " ("
         << std::lround(100 * out.terms[1].share) << " %)";
     if (out.asymmetricShare > 0)
       h << "; " << std::lround(100 * out.asymmetricShare)

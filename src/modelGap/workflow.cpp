@@ -225,9 +225,7 @@ WorkflowResult runWorkflow(const Observations& obsIn, const CompressionSetup& se
       rr.gapShape = describeGap(obs, rr.gapBest, rr.calibrated.series, rr.calibrated.offset, setup.schedule);
     rr.named = decision.named;
     for (int j : decision.ambiguous) rr.ambiguous.push_back(rr.ranking[j].effect.name);
-    rr.gapAfter =
-        rr.named >= 0 ? analyseGap(obs, rr.ranking[0].fit.series, rr.ranking[0].fit.offset, rr.phases)
-                      : rr.gapCalibrated;
+    rr.gapAfter = rr.named >= 0 ? rr.gapBest : rr.gapCalibrated;  // the named one is ranking[0]
     rr.verdict = decision.verdict;
     if ((!rr.ambiguous.empty() || opt.designAlways) && rr.ranking.size() > 1)
       rr.design = separatingMeasurement(obs, shells, base, rr.ranking[0], rr.ranking[1], rr.overdispersion, opt);

@@ -28,14 +28,7 @@ pass "$frames shapes filmed and measured from the images"
 
 # The image strain against the hidden run's exact one at the same times:
 # within 1 % strain (the camera's error, a pixel of an 80 px spheroid)
-read -r dMean dSeg <<< "$(awk '
-    FNR == 1 { file++ }
-    /^#/ { next }
-    file == 1 && /^time/ { next }
-    file == 1 { t[++n] = $1; e[n] = $2; s3[n] = $6; next }
-    { m++; d = $18 - e[m]; if (d < 0) d = -d; if (d > a) a = d
-      d = $26 - s3[m]; if (d < 0) d = -d; if (d > b) b = d }
-    END { print a + 0, b + 0 }' data/exact.dat data/measured.dat)"
+read -r dMean dSeg <<< "$(validation/cameraError data/exact.dat data/measured.dat)"
 assertLess "$dMean" 0.01 "max |mean strain, image - hidden run|"
 assertLess "$dSeg" 0.01 "max |segment 3 strain, image - hidden run|"
 
