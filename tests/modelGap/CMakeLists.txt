@@ -18,7 +18,8 @@ gtest_discover_tests(modelGapTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 # Core compressibility is tested from the 642-vertex shell only: at its
 # nominal strength it is no larger than that shell's own error against the
 # finer one (tutorials/modelGap/README.md). Fewer runs per fit than the
-# tutorial. Each test uses 2 threads (PROCESSORS 2); `ctest -LE hidden`
+# tutorial. Each test runs on one thread, so that `ctest -j 2` runs two
+# at once (its 2 threads would share the work less well); `ctest -LE hidden`
 # leaves them out. A subset: the naming grid (tutorials/modelGap/
 # validation/namingGrid) covers the strengths, noise levels and shells
 # (wall friction, adhesion, bending rigidity and prestress at 5 % noise
@@ -43,10 +44,10 @@ foreach(case membraneViscosity:11:0.02:1282 prestress:13:0.02:1282
   endif()
   add_test(NAME modelGapHidden.${effect}.seed${seed}
            COMMAND modelGapSynthetic hidden ${effect} -seed ${seed} -noise ${noise}
-                   -dataVertices ${dataVertices} -threads 2 -maxEvaluations 24
+                   -dataVertices ${dataVertices} -threads 1 -maxEvaluations 24
                    -fineEvaluations 8 ${interval})
   set_tests_properties(modelGapHidden.${effect}.seed${seed} PROPERTIES
-    LABELS "hidden" TIMEOUT 600 PROCESSORS 2)
+    LABELS "hidden" TIMEOUT 600)
 endforeach()
 
 # A weak effect the data cannot tell from another: prestress at 0.4 x its
@@ -57,10 +58,10 @@ endforeach()
 # must then be named (-followDesign 1).
 add_test(NAME modelGapHidden.prestress.x0.4.ambiguous
          COMMAND modelGapSynthetic hidden prestress -strength 0.4 -expect ambiguous -followDesign 1 -seed 13
-                 -noise 0.02 -dataVertices 1282 -threads 2 -maxEvaluations 24 -fineEvaluations 8
+                 -noise 0.02 -dataVertices 1282 -threads 1 -maxEvaluations 24 -fineEvaluations 8
                  -intervals 0)
 set_tests_properties(modelGapHidden.prestress.x0.4.ambiguous PROPERTIES
-  LABELS "hidden" TIMEOUT 600 PROCESSORS 2)
+  LABELS "hidden" TIMEOUT 600)
 
 # An effect that is not in the catalogue: the X contacts 20 deg above the
 # equator (tiltedContact, modelGapSynthetic.cpp). No candidate closes its
@@ -70,17 +71,17 @@ set_tests_properties(modelGapHidden.prestress.x0.4.ambiguous PROPERTIES
 add_test(NAME modelGapHidden.tiltedContact.unexplained
          COMMAND modelGapSynthetic hidden tiltedContact -expect unexplained
                  -expectHint "antisymmetric along the image horizontal u" -seed 13
-                 -noise 0.02 -dataVertices 1282 -threads 2 -maxEvaluations 24 -fineEvaluations 8
+                 -noise 0.02 -dataVertices 1282 -threads 1 -maxEvaluations 24 -fineEvaluations 8
                  -intervals 0)
 set_tests_properties(modelGapHidden.tiltedContact.unexplained PROPERTIES
-  LABELS "hidden" TIMEOUT 600 PROCESSORS 2)
+  LABELS "hidden" TIMEOUT 600)
 
 # Two effects at once (-rounds 2): membrane viscosity and bending rigidity
 # hidden together. Round 1 names one, and the gap it leaves is still
 # unexplained; round 2 must name the other (each once, in either order).
 add_test(NAME modelGapHidden.membraneViscosity+bendingRigidity
          COMMAND modelGapSynthetic hidden membraneViscosity+bendingRigidity -rounds 2 -seed 13
-                 -noise 0.02 -dataVertices 1282 -threads 2 -maxEvaluations 24 -fineEvaluations 8
+                 -noise 0.02 -dataVertices 1282 -threads 1 -maxEvaluations 24 -fineEvaluations 8
                  -intervals 0)
 set_tests_properties(modelGapHidden.membraneViscosity+bendingRigidity PROPERTIES
-  LABELS "hidden" TIMEOUT 600 PROCESSORS 2)
+  LABELS "hidden" TIMEOUT 600)
