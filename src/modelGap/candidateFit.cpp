@@ -125,6 +125,48 @@ double signatureCorrelation(const Observations& obs, const Series& base, const S
   return correlation(r, s);
 }
 
+// A fit on an upper bound of its effect (effects.h, widenUpperBoundsAt):
+// the bound is doubled, the candidate's step made stable over the new
+// bounds, and the fit continued from its result (with the correction
+// there). Once only: twice the catalogue's range is as far as a candidate
+// may go beyond it (further, a wrong candidate can run away absorbing a
+// misfit that is not its own); a continuation that does not lower chi2 is
+// dropped. Returns the widened bounds, "" if none.
+std::string continueBeyondBounds(const Observations& obs, const Shells& shells,
+                                 const ModelVariant& base, const std::vector<FreeParameter>& cal,
+                                 const FitOptions& fo, int fineEvaluations, CandidateResult& c) {
+  std::vector<FreeParameter> ps = c.parameters;
+  const std::vector<std::string> w = widenUpperBoundsAt(ps, cal.size(), c.fit.values);
+  if (w.empty()) return "";
+  Effect e = c.effect;
+  for (size_t k = 0; k < e.parameters.size(); ++k) e.parameters[k] = ps[cal.size() + k];
+  Shells next = shells;
+  next.coarse.timeStep = roundTimeStep(shells.coarse, base, cal, {e});
+  if (next.corrected) next.fine.timeStep = roundTimeStep(shells.fine, base, cal, {e});
+  Series corr = c.correction;
+  if (next.corrected) {
+    ModelVariant v = base;
+    for (size_t k = 0; k < ps.size(); ++k) ps[k].set(v, c.fit.values[k]);
+    try {
+      corr = correctionAt(next.coarse, next.fine, v);
+    } catch (const std::exception&) {
+      return "";
+    }
+  }
+  FitResult r = correctedFit(obs, next, ps, c.fit.values, base, fo, fineEvaluations, corr);
+  if (!r.ok || !(r.chi2 < c.fit.chi2)) return "";
+  r.evaluations += c.fit.evaluations + (next.corrected ? 2 : 0);
+  r.failedEvaluations += c.fit.failedEvaluations;
+  c.fit = r;
+  c.parameters = ps;
+  c.effect = e;
+  c.correction = corr;
+  c.widened = w;
+  std::string widened;
+  for (const std::string& x : w) widened += (widened.empty() ? "" : ", ") + x;
+  return widened;
+}
+
 CandidateResult runCandidate(const Observations& obs, const Shells& shells,
                              const ModelVariant& base, const std::vector<FreeParameter>& cal,
                              const std::vector<double>& calValues, const Effect& e,
@@ -225,12 +267,14 @@ CandidateResult runCandidate(const Observations& obs, const Shells& shells,
     c.message = c.fit.message;
     return c;
   }
+  const std::string widened =
+      opt.widenBounds ? continueBeyondBounds(obs, shells, base, cal, fo, fineEvaluations, c) : "";
   c.status = "ok";
-  if (c.fit.failedEvaluations > 0) {
-    std::ostringstream m;
+  std::ostringstream m;
+  if (c.fit.failedEvaluations > 0)
     m << c.fit.failedEvaluations << " of " << c.fit.evaluations << " runs failed";
-    c.message = m.str();
-  }
+  if (!widened.empty()) m << (m.str().empty() ? "" : "; ") << "upper bound widened: " << widened;
+  c.message = m.str();
   if (en.ok) c.signatureCorrelation = signatureCorrelation(obs, calibrated.series, en.series, calibrated.offset);
   return c;
 }
@@ -283,11 +327,28 @@ void strengthIntervals(const Observations& obs, const Shells& shells, const Mode
     coarse = fitParameters(obs, candidateSurrogate(shells.coarse, base, cal, c, false), c.parameters,
                            c.fit.values, base, fo);
   }
-  for (size_t k = cal.size(); k < c.parameters.size(); ++k) {
-    c.intervals.push_back(profileInterval(obs, m, c.parameters, c.fit.values, k, base, overdispersion, po,
-                                          opt.threads));
-    ProfileInterval& p = c.intervals.back();
+  auto interval = [&](const ModelFunction& model, size_t k) {
+    ProfileInterval p = profileInterval(obs, model, c.parameters, c.fit.values, k, base, overdispersion,
+                                        po, opt.threads);
     if (coarse.ok) widen(p, c.parameters[k], std::abs(coarse.values[k] - c.fit.values[k]));
+    return p;
+  };
+  for (size_t k = cal.size(); k < c.parameters.size(); ++k) {
+    c.intervals.push_back(interval(m, k));
+    // Open at an upper bound the fit has not widened: the data may close
+    // it beyond, so the bound is doubled (once, as for the fit; workflow.h,
+    // "Bounds") and the profile redone on the step stable over it
+    if (opt.widenBounds && c.intervals.back().ok && c.intervals.back().upperOpen && c.widened.empty() &&
+        widenUpperBound(c.parameters[k], c.widened)) {
+      c.effect.parameters[k - cal.size()] = c.parameters[k];
+      const int runs = c.intervals.back().runs;
+      c.intervals.back() =
+          interval(candidateSurrogate(shells.coarse, base, cal, c, shells.corrected), k);
+      c.intervals.back().runs += runs;
+      if (opt.verbose)
+        std::cout << "modelGap: upper bound widened for the profile: " << c.widened.back() << std::endl;
+    }
+    ProfileInterval& p = c.intervals.back();
     if (opt.verbose)
       std::cout << "modelGap: " << c.parameters[k].name << " profile-likelihood interval " << describe(p) << " ("
                 << p.runs << " runs; the profile's " << p.profileLower << " to " << p.profileUpper

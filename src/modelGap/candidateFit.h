@@ -41,6 +41,12 @@ FitResult correctedFit(const Observations& obs, const Shells& sh,
 double signatureCorrelation(const Observations& obs, const Series& base, const Series& nominal,
                             double offset);
 
+// A candidate whose fit lies on an effect's upper bound, continued once
+// beyond it (workflow.h, "Bounds"); the widened bounds, "" if none
+std::string continueBeyondBounds(const Observations& obs, const Shells& shells,
+                                 const ModelVariant& base, const std::vector<FreeParameter>& cal,
+                                 const FitOptions& fo, int fineEvaluations, CandidateResult& c);
+
 // One candidate's fit and its scores against the recalibrated model
 CandidateResult runCandidate(const Observations& obs, const Shells& shells,
                              const ModelVariant& base, const std::vector<FreeParameter>& cal,

@@ -79,6 +79,18 @@ FreeParameter makeCalibration(const std::string& entry);
 // The default catalogue: one entry of every type, named after it.
 std::vector<Effect> defaultCatalogue();
 
+// An upper bound is the catalogue's guess of an effect's range, not a
+// physical limit (the physical limits are the lower bounds, and an upper
+// bound that is the model's own value, kvFactor 1). Doubles the upper bound
+// of each params[k], k >= first, that `values` lie on (unit coordinate
+// within 1e-3 of 1) and that is not its default; returns one line per
+// widened bound ("<name> <old> -> <new>"), none if the fit is inside.
+std::vector<std::string> widenUpperBoundsAt(std::vector<FreeParameter>& params, size_t first,
+                                            const std::vector<double>& values);
+// The same for one parameter, whatever its value: false (unchanged) if its
+// upper bound is its default
+bool widenUpperBound(FreeParameter& p, std::vector<std::string>& widened);
+
 }  // namespace modelGap
 
 #endif

@@ -53,10 +53,14 @@ bool hiddenVariant(const std::string& effect, ModelVariant& v, double s) {
   for (const Effect& e : defaultCatalogue())
     if (e.name == effect && !e.parameters.empty() && !e.needsCore) {
       for (const FreeParameter& p : e.parameters) {
+        // beyond an upper bound that the workflow widens (effects.h,
+        // widenUpperBoundsAt) is allowed: the data need not respect it
         const double x = s * p.nominal;
-        if (!(x >= p.lower && x <= p.upper) || !(s >= 0)) {
+        const bool widenable = p.upper > p.initial;
+        if (!(x >= p.lower && (x <= p.upper || widenable)) || !(s >= 0)) {
           std::cerr << "strength " << s << " gives " << p.name << " = " << x << ", outside its bounds ("
-                    << p.lower << " " << p.upper << ")\n";
+                    << p.lower << " " << p.upper << (widenable ? ", the upper one widened by the fit" : "")
+                    << ")\n";
           return false;
         }
         p.set(v, x);

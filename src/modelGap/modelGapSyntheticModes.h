@@ -14,8 +14,10 @@ namespace modelGap {
 // The hidden effect at strength s: each parameter at s times its
 // catalogue's nominal value (s = 1: the nominal strength; for a factor
 // such as bending rigidity x 10, s = 2.5 gives x 25); a+b: both. False for
-// an unknown effect or a value outside the candidate's bounds (it could
-// not be fitted). tiltedContact is no catalogue effect: the X contacts 20
+// an unknown effect or a value below the candidate's lower bound or above
+// an upper one that the fit does not widen (it could not be fitted; the
+// upper bounds above the model's value are widened, effects.h).
+// tiltedContact is no catalogue effect: the X contacts 20
 // deg (at s = 1) above the equator (compressionModel.h), for the test of
 // "unexplained".
 bool hiddenVariant(const std::string& effect, ModelVariant& v, double s = 1);

@@ -71,6 +71,12 @@
 // bounds, so that a parameter's effect is never mixed with a change of
 // step (a stiff corner, e.g. bending x 30, slows only its own candidate).
 //
+// Bounds (widenBounds): an effect's upper bound is the catalogue's guess
+// of its range. A fit that ends on it is continued once with the bound
+// doubled, at the step stable over the new bounds (effects.h,
+// widenUpperBoundsAt; candidateFit.cpp), so that an effect stronger than
+// the catalogue expects is still found and its interval can close.
+//
 // Discretisation (modelErrorVertices > 0): the workflow's shell is coarse,
 // and a real spheroid (or finer synthetic data) differs from it by its
 // discretisation error, systematic and 8 x the camera's noise for 162
@@ -134,6 +140,8 @@ struct WorkflowOptions {
   int fineEvaluations = 12;                 // runs of the fine shell per fit (with a correction)
   std::vector<Phase> phases;                // empty: from the load schedule
   bool intervals = true;                    // profile-likelihood intervals of a named effect
+  bool widenBounds = true;                  // continue a fit that lies on an effect's upper
+                                            // bound beyond it (effects.h, widenUpperBoundsAt)
   bool designAlways = false;                // the separating measurement also when not ambiguous
   ProfileOptions profile;
   bool verbose = true;
@@ -155,6 +163,7 @@ struct CandidateResult {
   double bic = 0, aic = 0, deltaBic = 0, deltaAic = 0, signatureCorrelation = 0;
   Series correction;    // the discretisation correction at the fit (if on)
   std::vector<ProfileInterval> intervals;  // of the effect's parameters, if named (profile.h)
+  std::vector<std::string> widened;        // the upper bounds doubled ("Bounds" above)
 };
 
 struct RoundResult {

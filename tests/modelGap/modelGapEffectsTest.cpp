@@ -40,6 +40,27 @@ TEST(modelGapEffects, UnitCoordinatesRoundTrip) {
       for (double u : {0.0, 0.3, 1.0}) EXPECT_NEAR(p.toUnit(p.fromUnit(u)), u, 1e-12) << p.name;
 }
 
+// Only an upper bound the fit lies on is widened, and never one that is
+// the model's own value (kvFactor 1) or a calibration parameter's
+TEST(modelGapEffects, UpperBoundOnWhichTheFitLiesIsDoubled) {
+  std::vector<FreeParameter> ps = {makeCalibration("shearModulus"),
+                                   makeEffect("membraneViscosity", "mv").parameters[0],
+                                   makeEffect("coreCompressibility", "cc").parameters[0]};
+  const double mvUpper = ps[1].upper, calUpper = ps[0].upper;
+  std::vector<double> inside = {calUpper, 0.5 * mvUpper, ps[2].upper};
+  EXPECT_TRUE(widenUpperBoundsAt(ps, 1, inside).empty());
+  EXPECT_EQ(ps[1].upper, mvUpper);
+  std::vector<double> on = {calUpper, mvUpper, ps[2].upper};
+  const std::vector<std::string> w = widenUpperBoundsAt(ps, 1, on);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("mv.factor"), std::string::npos) << w[0];
+  EXPECT_EQ(ps[1].upper, 2 * mvUpper);
+  EXPECT_EQ(ps[0].upper, calUpper);  // before `first`: not an effect's
+  EXPECT_EQ(ps[2].upper, 1.0);       // the model's own kv
+  EXPECT_NEAR(ps[1].toUnit(mvUpper), std::log(mvUpper / ps[1].lower) / std::log(2 * mvUpper / ps[1].lower),
+              1e-12);
+}
+
 TEST(modelGapEffects, ScheduleAndSmallRun) {
   LoadSchedule s;
   EXPECT_EQ(s.factor(0.0), 0.0);

@@ -75,6 +75,7 @@ Usage
         intervals    | profile-likelihood interval of a named effect's strength | no | true
         confidence   | its confidence level, in (0, 1)          | no  | 0.95
         proposeMeasurement | whenAmbiguous or always: the experiment that separates the two best | no | whenAmbiguous
+        widenBounds  | continue a fit that lies on an effect's upper bound beyond it (to twice the bound, once) | no | true
         catalogue    | sub-dictionary of effects (readModelGapDict.H) | yes |
         phases       | { column thresholds names } phases from a position column of the data | no | from the schedule
     \endtable
@@ -188,7 +189,7 @@ int main(int argc, char *argv[])
             "data", "observables", "calibrate", "schedule", "sampleInterval",
             "bicThreshold", "rounds", "threads", "maxOffset",
             "maxEvaluations", "modelErrorVertices", "fineEvaluations",
-            "intervals", "confidence", "proposeMeasurement",
+            "intervals", "confidence", "proposeMeasurement", "widenBounds",
             "catalogue", "phases"
         })
     );
@@ -254,6 +255,7 @@ int main(int argc, char *argv[])
     opt.modelErrorVertices = gapDict.getOrDefault<label>("modelErrorVertices", 0);
     opt.fineEvaluations = gapDict.getOrDefault<label>("fineEvaluations", 12);
     opt.intervals = gapDict.getOrDefault<bool>("intervals", true);
+    opt.widenBounds = gapDict.getOrDefault<bool>("widenBounds", true);
     {
         const scalar p = gapDict.getOrDefault<scalar>("confidence", 0.95);
         if (!(p > 0 && p < 1))
