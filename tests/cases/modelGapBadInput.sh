@@ -5,7 +5,7 @@
 # time that does not increase, a NaN, an empty row; an effect whose bounds
 # exclude its default; an unknown effect type; a misspelt dictionary entry;
 # a negative fineEvaluations; a confidence outside (0, 1); an unknown
-# proposeMeasurement; phases from a column the data lack, or from
+# proposeMeasurement; a widenBounds that is no switch; phases from a column the data lack, or from
 # thresholds that do not increase.
 # Each run stops before the first model run (seconds).
 . "$(dirname "$0")/caseTestFunctions"
@@ -65,6 +65,8 @@ expectFailure "confidence of 95 (percent for a fraction)" system/modelGapDict 's
     "confidence" "strictly between 0 and 1" "95"
 expectFailure "unknown proposeMeasurement" system/modelGapDict 's/^proposeMeasurement .*;/proposeMeasurement sometimes;/' \
     "proposeMeasurement" "whenAmbiguous or always" "sometimes"
+expectFailure "widenBounds not a switch" system/modelGapDict 's/^widenBounds .*;/widenBounds maybe;/' \
+    "widenBounds" "true/false" "maybe"
 expectFailure "phases from a missing column" system/modelGapDict \
     's/^rounds .*/&\nphases { column centroidZ; thresholds (1e-3 2e-3); names (approach entry inside); }/' \
     "phases" "has no column 'centroidZ'"
