@@ -161,7 +161,6 @@ std::string continueBeyondBounds(const Observations& obs, const Shells& shells,
   c.parameters = ps;
   c.effect = e;
   c.correction = corr;
-  c.widened = w;
   std::string widened;
   for (const std::string& x : w) widened += (widened.empty() ? "" : ", ") + x;
   return widened;
@@ -327,28 +326,11 @@ void strengthIntervals(const Observations& obs, const Shells& shells, const Mode
     coarse = fitParameters(obs, candidateSurrogate(shells.coarse, base, cal, c, false), c.parameters,
                            c.fit.values, base, fo);
   }
-  auto interval = [&](const ModelFunction& model, size_t k) {
-    ProfileInterval p = profileInterval(obs, model, c.parameters, c.fit.values, k, base, overdispersion,
-                                        po, opt.threads);
-    if (coarse.ok) widen(p, c.parameters[k], std::abs(coarse.values[k] - c.fit.values[k]));
-    return p;
-  };
   for (size_t k = cal.size(); k < c.parameters.size(); ++k) {
-    c.intervals.push_back(interval(m, k));
-    // Open at an upper bound the fit has not widened: the data may close
-    // it beyond, so the bound is doubled (once, as for the fit; workflow.h,
-    // "Bounds") and the profile redone on the step stable over it
-    if (opt.widenBounds && c.intervals.back().ok && c.intervals.back().upperOpen && c.widened.empty() &&
-        widenUpperBound(c.parameters[k], c.widened)) {
-      c.effect.parameters[k - cal.size()] = c.parameters[k];
-      const int runs = c.intervals.back().runs;
-      c.intervals.back() =
-          interval(candidateSurrogate(shells.coarse, base, cal, c, shells.corrected), k);
-      c.intervals.back().runs += runs;
-      if (opt.verbose)
-        std::cout << "modelGap: upper bound widened for the profile: " << c.widened.back() << std::endl;
-    }
+    c.intervals.push_back(profileInterval(obs, m, c.parameters, c.fit.values, k, base, overdispersion, po,
+                                          opt.threads));
     ProfileInterval& p = c.intervals.back();
+    if (coarse.ok) widen(p, c.parameters[k], std::abs(coarse.values[k] - c.fit.values[k]));
     if (opt.verbose)
       std::cout << "modelGap: " << c.parameters[k].name << " profile-likelihood interval " << describe(p) << " ("
                 << p.runs << " runs; the profile's " << p.profileLower << " to " << p.profileUpper

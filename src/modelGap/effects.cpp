@@ -185,20 +185,17 @@ std::vector<Effect> defaultCatalogue() {
   return c;
 }
 
-bool widenUpperBound(FreeParameter& p, std::vector<std::string>& widened) {
-  if (!(p.upper > p.initial)) return false;
-  std::ostringstream m;
-  m << p.name << " " << p.upper << " -> " << 2 * p.upper;
-  p.upper *= 2;
-  widened.push_back(m.str());
-  return true;
-}
-
 std::vector<std::string> widenUpperBoundsAt(std::vector<FreeParameter>& params, size_t first,
                                             const std::vector<double>& values) {
   std::vector<std::string> widened;
-  for (size_t k = first; k < params.size() && k < values.size(); ++k)
-    if (params[k].toUnit(values[k]) >= 1 - 1e-3) widenUpperBound(params[k], widened);
+  for (size_t k = first; k < params.size() && k < values.size(); ++k) {
+    FreeParameter& p = params[k];
+    if (!(p.upper > p.initial) || !(p.toUnit(values[k]) >= 1 - 1e-3)) continue;
+    std::ostringstream m;
+    m << p.name << " " << p.upper << " -> " << 2 * p.upper;
+    p.upper *= 2;
+    widened.push_back(m.str());
+  }
   return widened;
 }
 

@@ -1,6 +1,6 @@
 // The catalogue of candidate effects: each a named, self-contained change
 // to the compression model (compressionModel.h) with one or two free
-// parameters, their physical bounds and units, and the signature it is
+// parameters, their bounds and units, and the signature it is
 // expected to leave in the camera data (issue 7, "Inputs").
 //
 // An effect TYPE is one of the physical terms below (selected by name, the
@@ -79,17 +79,14 @@ FreeParameter makeCalibration(const std::string& entry);
 // The default catalogue: one entry of every type, named after it.
 std::vector<Effect> defaultCatalogue();
 
-// An upper bound is the catalogue's guess of an effect's range, not a
-// physical limit (the physical limits are the lower bounds, and an upper
-// bound that is the model's own value, kvFactor 1). Doubles the upper bound
+// A lower bound is a physical limit (no negative friction), and so is an
+// upper bound that is the model's own value (kvFactor 1); any other upper
+// bound is the catalogue's guess of the effect's range. Doubles the upper bound
 // of each params[k], k >= first, that `values` lie on (unit coordinate
 // within 1e-3 of 1) and that is not its default; returns one line per
 // widened bound ("<name> <old> -> <new>"), none if the fit is inside.
 std::vector<std::string> widenUpperBoundsAt(std::vector<FreeParameter>& params, size_t first,
                                             const std::vector<double>& values);
-// The same for one parameter, whatever its value: false (unchanged) if its
-// upper bound is its default
-bool widenUpperBound(FreeParameter& p, std::vector<std::string>& widened);
 
 }  // namespace modelGap
 

@@ -75,7 +75,9 @@
 // of its range. A fit that ends on it is continued once with the bound
 // doubled, at the step stable over the new bounds (effects.h,
 // widenUpperBoundsAt; candidateFit.cpp), so that an effect stronger than
-// the catalogue expects is still found and its interval can close.
+// the catalogue expects is still found. (The profile of an interval open
+// at such a bound is not redone beyond it: tutorials/modelGap/doc/notes.md,
+// "Beyond the catalogue's bounds".)
 //
 // Discretisation (modelErrorVertices > 0): the workflow's shell is coarse,
 // and a real spheroid (or finer synthetic data) differs from it by its
@@ -163,7 +165,6 @@ struct CandidateResult {
   double bic = 0, aic = 0, deltaBic = 0, deltaAic = 0, signatureCorrelation = 0;
   Series correction;    // the discretisation correction at the fit (if on)
   std::vector<ProfileInterval> intervals;  // of the effect's parameters, if named (profile.h)
-  std::vector<std::string> widened;        // the upper bounds doubled ("Bounds" above)
 };
 
 struct RoundResult {
