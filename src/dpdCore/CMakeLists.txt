@@ -3,7 +3,9 @@ file(GLOB DPDCORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(dpdCore SHARED ${DPDCORE_SOURCES})
 target_include_directories(dpdCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dpdCore PUBLIC Eigen3::Eigen)
-target_compile_options(dpdCore PRIVATE -Wall -Wextra -march=x86-64-v2)
+target_compile_options(dpdCore PRIVATE -Wall -Wextra -march=x86-64-v2
+  # no FMA contraction in the kernels chosen at run time (cellHits.h)
+  -ffp-contract=off)
 # Installed next to the OpenFOAM libraries of this project, which link it.
 if(DEFINED ENV{FOAM_USER_LIBBIN})
   install(TARGETS dpdCore LIBRARY DESTINATION $ENV{FOAM_USER_LIBBIN})

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace dpd {
 
@@ -121,6 +122,9 @@ void CellList::buildSegments() {
         }
       }
   segStart_[numCells] = static_cast<int>(segments_.size());
+  for (int c = 0; c < numCells; ++c)
+    if (segStart_[c + 1] - segStart_[c] > maxSegmentsPerCell)
+      throw std::logic_error("CellList: more stencil segments per cell than maxSegmentsPerCell");
   segN_ = n_;
   segLen_ = len_;
   segPeriodic_ = box_.periodic;
@@ -179,20 +183,26 @@ void CellList::build(const Points& x, double rc, const CellBox& box) {
     zs_[a] = wrap(x(2, i), 2);
   }
 
-  // Longest candidate list of one particle, for the hit scratch buffers.
-  int maxCand = 0;
+  // Longest candidate list of one particle, and of all particles of one
+  // cell, for the hit scratch buffers (with room for the 8 entries that a
+  // filter may write past its last hit, cellHits.h).
+  int maxCand = 0, maxCellCand = 0, maxCount = 0;
   for (int c = 0; c < numCells; ++c) {
     int cand = 0;
     for (int s = segStart_[c]; s < segStart_[c + 1]; ++s)
       cand += cellStart_[segments_[s].cellEnd] - cellStart_[segments_[s].cellBegin];
+    const int count = cellStart_[c + 1] - cellStart_[c];
     maxCand = std::max(maxCand, cand);
+    maxCellCand = std::max(maxCellCand, count * cand);
+    maxCount = std::max(maxCount, count);
   }
   maxCandidates_ = maxCand;
-  if (static_cast<int>(hitB_.size()) < maxCand + 1) {
-    const std::size_t cap = static_cast<std::size_t>(maxCand) + maxCand / 2 + 16;
-    hitB_.resize(cap);
+  if (static_cast<int>(hitB_.size()) < maxCellCand + 16) {
+    const std::size_t cap = static_cast<std::size_t>(maxCellCand) + maxCellCand / 2 + 16;
+    for (auto* v : {&hitA_, &hitB_, &hitSeg_}) v->resize(cap);
     for (auto* v : {&hitX_, &hitY_, &hitZ_, &hitR2_}) v->resize(cap);
   }
+  if (static_cast<int>(rowEnd_.size()) < maxCount) rowEnd_.resize(maxCount + maxCount / 2 + 4);
 }
 
 }  // namespace dpd

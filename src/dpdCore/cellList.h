@@ -35,6 +35,7 @@
 #ifndef DPDCORE_CELLLIST_H
 #define DPDCORE_CELLLIST_H
 
+#include "cellHits.h"
 #include "types.h"
 
 #include <array>
@@ -76,7 +77,19 @@ class CellList {
   template <class Fn>
   void forEachNeighbourList(Fn&& fn) const;
 
+  // The same lists, a cell at a time (for kernels that work on many pairs
+  // at once): the rows of the cell's particles that have neighbours,
+  //   fn(int numRows, const int* rowEnd, int numPairs, const int* a,
+  //      const int* b, const double* dx, const double* dy, const double* dz,
+  //      const double* r2)
+  // pair k of row r in [rowEnd[r - 1], rowEnd[r]) (rowEnd[-1] = 0), its
+  // particles a[k], b[k], x_ab and r2 < rc^2.
+  template <class Fn>
+  void forEachCellHits(Fn&& fn) const;
+
   int size() const { return numPoints_; }
+  // Room of the hit buffers: at least the pairs of any one cell.
+  std::size_t hitCapacity() const { return hitB_.size(); }
   double cutoff() const { return rc_; }
   const std::array<int, 3>& numCells() const { return n_; }
   // order()[a] = original index of the a-th particle in cell order.
@@ -95,6 +108,9 @@ class CellList {
     int cellBegin, cellEnd;
     double sx, sy, sz;
   };
+  // Five stencil rows, each at most three segments (one inside the box,
+  // one periodic image on either side).
+  static constexpr int maxSegmentsPerCell = 15;
 
   void setGeometry(const Points& x, double rc, const CellBox& box);
   void buildSegments();
@@ -115,51 +131,75 @@ class CellList {
   int maxCandidates_ = 0;
   // Scratch for one particle's neighbour list (mutable: reused by the const
   // loops; a CellList is therefore not shared between threads).
-  mutable std::vector<int> hitB_;
+  mutable std::vector<int> hitA_, hitB_, hitSeg_, rowEnd_;
   mutable std::vector<double> hitX_, hitY_, hitZ_, hitR2_;
 };
 
 // ---------------------------------------------------------------------------
 
 template <class Fn>
-void CellList::forEachNeighbourList(Fn&& fn) const {
+void CellList::forEachCellHits(Fn&& fn) const {
   const double rc2 = rc_ * rc_;
   const int numCells = n_[0] * n_[1] * n_[2];
   const double* __restrict X = xs_.data();
   const double* __restrict Y = ys_.data();
   const double* __restrict Z = zs_.data();
+  int* __restrict ha = hitA_.data();
   int* __restrict hb = hitB_.data();
+  int* __restrict hs = hitSeg_.data();
   double* __restrict hx = hitX_.data();
   double* __restrict hy = hitY_.data();
   double* __restrict hz = hitZ_.data();
   double* __restrict hr = hitR2_.data();
+  int* __restrict rowEnd = rowEnd_.data();
+  double ox[maxSegmentsPerCell], oy[maxSegmentsPerCell], oz[maxSegmentsPerCell];
+  int begin[maxSegmentsPerCell], end[maxSegmentsPerCell];
+  const HitScan scan = hitScan();
   for (int c = 0; c < numCells; ++c) {
     const int aBegin = cellStart_[c], aEnd = cellStart_[c + 1];
     const int sBegin = segStart_[c], sEnd = segStart_[c + 1];
+    const HitSegments segs{sEnd - sBegin, begin, end, ox, oy, oz};
+    for (int s = sBegin; s < sEnd; ++s) {
+      begin[s - sBegin] = cellStart_[segments_[s].cellBegin];
+      end[s - sBegin] = cellStart_[segments_[s].cellEnd];
+    }
+    int total = 0, numRows = 0;
     for (int a = aBegin; a < aEnd; ++a) {
       const double xa = X[a], ya = Y[a], za = Z[a];
-      int n = 0;
+      // The own cell's segment comes first: there only b > a.
+      begin[0] = a + 1;
       for (int s = sBegin; s < sEnd; ++s) {
         const Segment& seg = segments_[s];
-        const int bBegin = (s == sBegin) ? a + 1 : cellStart_[seg.cellBegin];
-        const int bEnd = cellStart_[seg.cellEnd];
-        const double ox = xa - seg.sx, oy = ya - seg.sy, oz = za - seg.sz;
-        // Branch-free compaction: every candidate is written, only hits
-        // advance n (about 1 candidate in 7 is a hit for cells of size rc).
-        for (int b = bBegin; b < bEnd; ++b) {
-          const double dx = ox - X[b], dy = oy - Y[b], dz = oz - Z[b];
-          const double r2 = dx * dx + dy * dy + dz * dz;
-          hb[n] = b;
-          hx[n] = dx;
-          hy[n] = dy;
-          hz[n] = dz;
-          hr[n] = r2;
-          n += (r2 < rc2);
-        }
+        ox[s - sBegin] = xa - seg.sx;
+        oy[s - sBegin] = ya - seg.sy;
+        oz[s - sBegin] = za - seg.sz;
       }
-      if (n > 0) fn(a, n, hb, hx, hy, hz, hr);
+      const int n = scan(X, Y, Z, rc2, segs, hb + total, hs + total);
+      if (n == 0) continue;
+      // The displacements of the hits, by the filter's operations.
+      for (int k = total; k < total + n; ++k) {
+        const int b = hb[k], q = hs[k];
+        const double dx = ox[q] - X[b], dy = oy[q] - Y[b], dz = oz[q] - Z[b];
+        ha[k] = a;
+        hx[k] = dx;
+        hy[k] = dy;
+        hz[k] = dz;
+        hr[k] = dx * dx + dy * dy + dz * dz;
+      }
+      total += n;
+      rowEnd[numRows++] = total;
     }
+    if (numRows > 0) fn(numRows, rowEnd, total, ha, hb, hx, hy, hz, hr);
   }
+}
+
+template <class Fn>
+void CellList::forEachNeighbourList(Fn&& fn) const {
+  forEachCellHits([&](int numRows, const int* rowEnd, int, const int* a, const int* b,
+                      const double* dx, const double* dy, const double* dz, const double* r2) {
+    for (int r = 0, k = 0; r < numRows; k = rowEnd[r++])
+      fn(a[k], rowEnd[r] - k, b + k, dx + k, dy + k, dz + k, r2 + k);
+  });
 }
 
 template <class Fn>

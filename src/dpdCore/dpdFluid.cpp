@@ -2,6 +2,7 @@
 #include "dpdFluid.h"
 
 #include "counterRng.h"
+#include "dpdPairValues.h"
 
 #include <cmath>
 #include <sstream>
@@ -93,36 +94,52 @@ void DpdFluid::computeForces(const Points& x, const Points& v, Points& f) {
     fx[a] = fy[a] = fz[a] = 0.0;
   }
 
-  // Local copies: no aliasing with the force arrays inside the loop.
-  const DpdPairParams pp = pair_;
-  const CounterRng rng(p_.seed, step_, rngStream::dpdPair);
+  const DpdPairParams& pp = pair_;
   // theta / sqrt(dt) straight from the 64 random bits (uniform, unit variance).
-  const double xiScale = 1.7320508075688772 * 0x1.0p-63 / std::sqrt(p_.dt);
+  const DpdPairConstants c{1.0 / pp.rc,
+                             pp.a,
+                             pp.gamma,
+                             pp.sigma,
+                             0.5 * pp.a * pp.rc,
+                             pp.wPower,
+                             1.7320508075688772 * 0x1.0p-63 / std::sqrt(p_.dt),
+                             1.0,
+                             CounterRng(p_.seed, step_, rngStream::dpdPair).key()};
+  const DpdPairValues values = dpdPairValues(pp.wPower == 1.0);
+  const std::size_t cap = cells_.hitCapacity();
+  for (auto* buf : {&gxs_, &gys_, &gzs_, &es_, &virs_})
+    if (buf->size() < cap) buf->resize(cap);
+  double* __restrict gx = gxs_.data();
+  double* __restrict gy = gys_.data();
+  double* __restrict gz = gzs_.data();
+  double* __restrict e = es_.data();
+  double* __restrict vir = virs_.data();
   double energy = 0.0, virial = 0.0;
-
-  cells_.forEachNeighbourList([&](int a, int m, const int* b, const double* dx,
-                                  const double* dy, const double* dz, const double* r2) {
-    const double vxa = vx[a], vya = vy[a], vza = vz[a];
-    const int ida = id[a];
-    double fxa = 0.0, fya = 0.0, fza = 0.0;
-    for (int k = 0; k < m; ++k) {
-      const int bb = b[k];
-      const double xv = dx[k] * (vxa - vx[bb]) + dy[k] * (vya - vy[bb]) + dz[k] * (vza - vz[bb]);
-      const double xi =
-          static_cast<double>(static_cast<std::int64_t>(rng.bits(ida, id[bb]))) * xiScale;
-      const double fr = dpdPairForceOverR(pp, r2[k], xv, xi, energy);
-      virial += fr * r2[k];
-      const double gx = fr * dx[k], gy = fr * dy[k], gz = fr * dz[k];
-      fxa += gx;
-      fya += gy;
-      fza += gz;
-      fx[bb] -= gx;
-      fy[bb] -= gy;
-      fz[bb] -= gz;
+  // A cell's pairs at once (dpdPairValues.h), then the sums in list
+  // order: the force on a over its row, and -g on each partner b.
+  cells_.forEachCellHits([&](int numRows, const int* rowEnd, int numPairs, const int* pa,
+                             const int* pb, const double* dx, const double* dy,
+                             const double* dz, const double* r2) {
+    values(c, DpdPairBatch{vx, vy, vz, 1, id, numPairs, pa, pb, dx, dy, dz, r2, gx, gy, gz, e,
+                           vir});
+    for (int r = 0, k = 0; r < numRows; ++r) {
+      const int a = pa[k];
+      double fxa = 0.0, fya = 0.0, fza = 0.0;
+      for (; k < rowEnd[r]; ++k) {
+        const int bb = pb[k];
+        energy += e[k];
+        virial += vir[k];
+        fxa += gx[k];
+        fya += gy[k];
+        fza += gz[k];
+        fx[bb] -= gx[k];
+        fy[bb] -= gy[k];
+        fz[bb] -= gz[k];
+      }
+      fx[a] += fxa;
+      fy[a] += fya;
+      fz[a] += fza;
     }
-    fx[a] += fxa;
-    fy[a] += fya;
-    fz[a] += fza;
   });
 
   for (int a = 0; a < n; ++a) {

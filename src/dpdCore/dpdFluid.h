@@ -100,6 +100,7 @@ class DpdFluid {
   double energy_ = 0.0, virial_ = 0.0;
   // Sorted-order scratch (reused every step).
   std::vector<double> vxs_, vys_, vzs_, fxs_, fys_, fzs_;
+  std::vector<double> gxs_, gys_, gzs_, es_, virs_;  // pair values of one cell
   std::vector<int> ids_;
   Points tmp_;
   std::vector<int> tmpId_;

@@ -194,8 +194,10 @@ class SpheroidModel {
   CellList cells_;  // core relaxation at set-up
   VerletList pairs_;
   double neighbourSkin_ = 0.0;
-  std::vector<int> hitJ_;  // one row's pairs within rc (pairForces)
+  // A batch of rows' pairs within rc, and their values (pairForces)
+  std::vector<int> hitI_, hitJ_, rowI_, rowEnd_;
   std::vector<double> hitX_, hitY_, hitZ_, hitR2_;
+  std::vector<double> pairGx_, pairGy_, pairGz_, pairE_, pairVirial_;
   std::vector<int> nearestVertex_;
   std::vector<double> nearestR2_;
 };

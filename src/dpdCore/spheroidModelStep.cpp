@@ -10,6 +10,7 @@
 
 #include "corePairRow.h"
 #include "counterRng.h"
+#include "dpdPairValues.h"
 #include "shellContainment.h"
 
 namespace {
@@ -54,17 +55,30 @@ void SpheroidModel::pairForces(const Points& x, const Points& v, Points& f) {
   // built, so a run is bitwise the same for any skin.
   if (pairs_.needsRebuild(x)) pairs_.build(x, corePair_.rc, neighbourSkin_, nv_);
   const int maxRow = pairs_.maxRowLength();
-  if (static_cast<int>(hitJ_.size()) < maxRow) {
-    hitJ_.resize(maxRow);
-    for (auto* h : {&hitX_, &hitY_, &hitZ_, &hitR2_}) h->resize(maxRow);
+  // Rows are gathered into batches of about pairBatch pairs: enough for the
+  // vector kernel to run in full passes, few enough to stay in cache.
+  constexpr int pairBatch = 256;
+  const std::size_t cap = static_cast<std::size_t>(pairBatch + maxRow + 16);
+  if (hitJ_.size() < cap) {
+    for (auto* h : {&hitI_, &hitJ_, &rowI_, &rowEnd_}) h->resize(cap);
+    for (auto* h : {&hitX_, &hitY_, &hitZ_, &hitR2_, &pairGx_, &pairGy_, &pairGz_, &pairE_,
+                    &pairVirial_})
+      h->resize(cap);
   }
 
-  const CounterRng rng(options_.seed, step_, rngStream::dpdPair);
   const DpdPairParams& pp = corePair_;
-  const PairRowConstants c{1.0 / pp.rc, pp.a, pp.gamma, pp.sigma, 0.5 * pp.a * pp.rc,
-                           pp.wPower, 1.0 / std::sqrt(vv_.dt()), penaltyStrength_,
-                           penaltyRange_, nv_};
-  const bool linear = pp.wPower == 1.0;
+  // xi = uniformUnit(bits) / sqrt(dt) (counterRng.h), as two products.
+  const DpdPairConstants c{1.0 / pp.rc,
+                           pp.a,
+                           pp.gamma,
+                           pp.sigma,
+                           0.5 * pp.a * pp.rc,
+                           pp.wPower,
+                           1.7320508075688772 * 0x1.0p-63,
+                           1.0 / std::sqrt(vv_.dt()),
+                           CounterRng(options_.seed, step_, rngStream::dpdPair).key()};
+  const DpdPairValues values = dpdPairValues(pp.wPower == 1.0);
+  const CorePenalty pen{penaltyStrength_, penaltyRange_, nv_};
   const int nv = nv_, n = nv_ + nc_;
   const double rc2 = pp.rc * pp.rc;
   const int* rowStart = pairs_.rowStarts();
@@ -73,25 +87,48 @@ void SpheroidModel::pairForces(const Points& x, const Points& v, Points& f) {
   const double* vp = v.data();
   const double* np = normal_.data();
   double* fp = f.data();
+  int* __restrict hi = hitI_.data();
   int* __restrict hj = hitJ_.data();
   double* __restrict hx = hitX_.data();
   double* __restrict hy = hitY_.data();
   double* __restrict hz = hitZ_.data();
   double* __restrict hr = hitR2_.data();
+  int* __restrict rowI = rowI_.data();
+  int* __restrict rowEnd = rowEnd_.data();
   double* nr2 = nearestR2_.data();
   int* nvx = nearestVertex_.data();
   double energy = 0.0;
+  int total = 0, numRows = 0;
+  // The pair values of the batch, then each row's sums in list order.
+  auto flush = [&] {
+    values(c, DpdPairBatch{vp, vp + 1, vp + 2, 3, nullptr, total, hi, hj, hx, hy, hz, hr,
+                           pairGx_.data(), pairGy_.data(), pairGz_.data(), pairE_.data(),
+                           pairVirial_.data()});
+    for (int r = 0, k = 0; r < numRows; k = rowEnd[r++]) {
+      const int i = rowI[r], m = rowEnd[r] - k;
+      const double* gx = pairGx_.data() + k;
+      const double* gy = pairGy_.data() + k;
+      const double* gz = pairGz_.data() + k;
+      const double* e = pairE_.data() + k;
+      energy += i < nv ? corePairRowSums<true>(pen, i, m, hj + k, hx + k, hy + k, hz + k, hr + k,
+                                               gx, gy, gz, e, np + 3 * i, fp, nr2, nvx)
+                       : corePairRowSums<false>(pen, i, m, hj + k, hx + k, hy + k, hz + k,
+                                                hr + k, gx, gy, gz, e, np, fp, nr2, nvx);
+    }
+    total = numRows = 0;
+  };
   // Each row: a branch-free filter of the listed pairs to those within rc
-  // (every candidate is written, only hits advance m), then their forces.
+  // (every candidate is written, only hits advance m).
   for (int i = 0; i < n; ++i) {
     const int kBegin = rowStart[i], kEnd = rowStart[i + 1];
     if (kBegin == kEnd) continue;
     const double xix = xp[3 * i], xiy = xp[3 * i + 1], xiz = xp[3 * i + 2];
-    int m = 0;
+    int m = total;
     for (int k = kBegin; k < kEnd; ++k) {
       const int j = nb[k];
       const double dx = xix - xp[3 * j], dy = xiy - xp[3 * j + 1], dz = xiz - xp[3 * j + 2];
       const double r2 = dx * dx + dy * dy + dz * dz;
+      hi[m] = i;
       hj[m] = j;
       hx[m] = dx;
       hy[m] = dy;
@@ -99,16 +136,13 @@ void SpheroidModel::pairForces(const Points& x, const Points& v, Points& f) {
       hr[m] = r2;
       m += (r2 < rc2);
     }
-    if (m == 0) continue;
-    if (i < nv) {
-      const double* nn = np + 3 * i;
-      energy += linear ? pairRow<true, true>(c, rng, i, m, hj, hx, hy, hz, hr, vp, nn, fp, nr2, nvx)
-                       : pairRow<true, false>(c, rng, i, m, hj, hx, hy, hz, hr, vp, nn, fp, nr2, nvx);
-    } else {
-      energy += linear ? pairRow<false, true>(c, rng, i, m, hj, hx, hy, hz, hr, vp, np, fp, nr2, nvx)
-                       : pairRow<false, false>(c, rng, i, m, hj, hx, hy, hz, hr, vp, np, fp, nr2, nvx);
-    }
+    if (m == total) continue;
+    total = m;
+    rowI[numRows] = i;
+    rowEnd[numRows++] = total;
+    if (total >= pairBatch) flush();
   }
+  if (total > 0) flush();
   energies_.corePairs = energy;
 }
 
