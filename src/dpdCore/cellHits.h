@@ -1,24 +1,24 @@
 // The distance filter of the cell list (cellList.h): which candidates of
-// one particle's stencil segments lie within rc.
+// one particle lie within rc.
 //
 // Description
-//     For segment q < numSegments, candidates b in [begin[q], end[q]) of the
-//     sorted coordinate arrays X, Y, Z, at the particle's image origin
-//     o[q] (its position minus the segment's periodic shift):
+//     The candidates are a cell's block: the positions of the particles of
+//     its stencil segments, each shifted by its segment's periodic image,
+//     copied one after another (X, Y, Z). For the particle at xa, the
+//     candidates m in [begin, end) with
 //
-//         d = o[q] - (X[b], Y[b], Z[b]),   hit if (dx dx + dy dy) + dz dz < rc2.
+//         d = xa - (X[m], Y[m], Z[m]),   (dx dx + dy dy) + dz dz < rc2
 //
-//     The hits' indices b and segments q are written in candidate order to
-//     hb and hs, and their number is returned. Every implementation does
-//     these IEEE operations in this order (no FMA: libdpdCore is compiled
-//     with -ffp-contract=off), so they find the same hits, bitwise; they
-//     differ in speed only:
+//     are hits; their block indices m are written in order to hm and their
+//     number is returned. Every implementation does these IEEE operations
+//     in this order (no FMA: libdpdCore is compiled with
+//     -ffp-contract=off), so they find the same hits, bitwise; they differ
+//     in speed only:
 //     - scalar/SSE2 (every x86-64 CPU): two candidates at a time in lanes,
 //       branch-free compaction (every candidate is written, hits advance n);
 //     - AVX-512 (F, VL, DQ; chosen at run time when the CPU has them):
 //       eight at a time, compressed into place with a mask.
-//     hb and hs must have room for as many entries as there are
-//     candidates, plus 8.
+//     hm must have room for end - begin + 8 entries.
 //
 // SourceFiles
 //     cellHits.cpp
@@ -27,24 +27,15 @@
 
 namespace dpd {
 
-struct HitSegments {
-  int numSegments;
-  const int* begin;
-  const int* end;
-  const double* ox;
-  const double* oy;
-  const double* oz;
-};
-
-using HitScan = int (*)(const double* X, const double* Y, const double* Z, double rc2,
-                        const HitSegments& seg, int* hb, int* hs);
+using HitScan = int (*)(const double* X, const double* Y, const double* Z, int begin, int end,
+                        double xa, double ya, double za, double rc2, int* hm);
 
 // The fastest filter this CPU runs (checked once).
 HitScan hitScan();
 
 // The portable one, for tests that compare the two.
-int hitScanPortable(const double* X, const double* Y, const double* Z, double rc2,
-                    const HitSegments& seg, int* hb, int* hs);
+int hitScanPortable(const double* X, const double* Y, const double* Z, int begin, int end,
+                    double xa, double ya, double za, double rc2, int* hm);
 
 }  // namespace dpd
 

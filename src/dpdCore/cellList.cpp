@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-#include <stdexcept>
 
 namespace dpd {
 
@@ -122,9 +121,6 @@ void CellList::buildSegments() {
         }
       }
   segStart_[numCells] = static_cast<int>(segments_.size());
-  for (int c = 0; c < numCells; ++c)
-    if (segStart_[c + 1] - segStart_[c] > maxSegmentsPerCell)
-      throw std::logic_error("CellList: more stencil segments per cell than maxSegmentsPerCell");
   segN_ = n_;
   segLen_ = len_;
   segPeriodic_ = box_.periodic;
@@ -199,10 +195,15 @@ void CellList::build(const Points& x, double rc, const CellBox& box) {
   maxCandidates_ = maxCand;
   if (static_cast<int>(hitB_.size()) < maxCellCand + 16) {
     const std::size_t cap = static_cast<std::size_t>(maxCellCand) + maxCellCand / 2 + 16;
-    for (auto* v : {&hitA_, &hitB_, &hitSeg_}) v->resize(cap);
+    for (auto* v : {&hitA_, &hitB_}) v->resize(cap);
     for (auto* v : {&hitX_, &hitY_, &hitZ_, &hitR2_}) v->resize(cap);
   }
   if (static_cast<int>(rowEnd_.size()) < maxCount) rowEnd_.resize(maxCount + maxCount / 2 + 4);
+  if (static_cast<int>(blockB_.size()) < maxCand + 8) {
+    const std::size_t cap = static_cast<std::size_t>(maxCand) + maxCand / 2 + 16;
+    for (auto* v : {&blockX_, &blockY_, &blockZ_}) v->resize(cap);
+    for (auto* v : {&blockB_, &hitM_}) v->resize(cap);
+  }
 }
 
 }  // namespace dpd

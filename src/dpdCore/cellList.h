@@ -9,7 +9,9 @@
 //     13 "forward" neighbour cells). Because cells of one x-row are
 //     contiguous in the sorted order, the stencil is walked as at most ten
 //     contiguous index ranges ("segments") per cell, each with one periodic
-//     image shift.
+//     image shift. Per cell, the segments' positions are copied, shifted,
+//     into one block, and each particle of the cell is filtered against it
+//     in one pass (cellHits.h; AVX-512 where the CPU has it).
 //
 //     Boxes:
 //     - periodic directions: the box [lo, lo + length); positions may lie
@@ -19,7 +21,7 @@
 //     - open (non-periodic) directions: the box is the bounding box of the
 //       points, recomputed at every build (the spheroid's core moves).
 //
-//     Displacements are x_ij = x_i - x_j (minimum image), r2 = |x_ij|^2;
+//     Displacements are x_ij = x_i - (x_j + image shift), r2 = |x_ij|^2;
 //     only pairs with r2 < rc^2 are reported (r2 == 0 included).
 //
 //     No allocation after the first build unless N or the number of cells
@@ -108,9 +110,6 @@ class CellList {
     int cellBegin, cellEnd;
     double sx, sy, sz;
   };
-  // Five stencil rows, each at most three segments (one inside the box,
-  // one periodic image on either side).
-  static constexpr int maxSegmentsPerCell = 15;
 
   void setGeometry(const Points& x, double rc, const CellBox& box);
   void buildSegments();
@@ -131,7 +130,9 @@ class CellList {
   int maxCandidates_ = 0;
   // Scratch for one particle's neighbour list (mutable: reused by the const
   // loops; a CellList is therefore not shared between threads).
-  mutable std::vector<int> hitA_, hitB_, hitSeg_, rowEnd_;
+  mutable std::vector<int> hitA_, hitB_, hitM_, rowEnd_;
+  mutable std::vector<double> blockX_, blockY_, blockZ_;  // one cell's candidates
+  mutable std::vector<int> blockB_;
   mutable std::vector<double> hitX_, hitY_, hitZ_, hitR2_;
 };
 
@@ -144,47 +145,59 @@ void CellList::forEachCellHits(Fn&& fn) const {
   const double* __restrict X = xs_.data();
   const double* __restrict Y = ys_.data();
   const double* __restrict Z = zs_.data();
+  double* __restrict BX = blockX_.data();
+  double* __restrict BY = blockY_.data();
+  double* __restrict BZ = blockZ_.data();
+  int* __restrict BB = blockB_.data();
+  int* __restrict hm = hitM_.data();
   int* __restrict ha = hitA_.data();
   int* __restrict hb = hitB_.data();
-  int* __restrict hs = hitSeg_.data();
   double* __restrict hx = hitX_.data();
   double* __restrict hy = hitY_.data();
   double* __restrict hz = hitZ_.data();
   double* __restrict hr = hitR2_.data();
   int* __restrict rowEnd = rowEnd_.data();
-  double ox[maxSegmentsPerCell], oy[maxSegmentsPerCell], oz[maxSegmentsPerCell];
-  int begin[maxSegmentsPerCell], end[maxSegmentsPerCell];
   const HitScan scan = hitScan();
   for (int c = 0; c < numCells; ++c) {
     const int aBegin = cellStart_[c], aEnd = cellStart_[c + 1];
-    const int sBegin = segStart_[c], sEnd = segStart_[c + 1];
-    const HitSegments segs{sEnd - sBegin, begin, end, ox, oy, oz};
-    for (int s = sBegin; s < sEnd; ++s) {
-      begin[s - sBegin] = cellStart_[segments_[s].cellBegin];
-      end[s - sBegin] = cellStart_[segments_[s].cellEnd];
+    if (aBegin == aEnd) continue;
+    // The cell's block: its segments' particles one after another, shifted
+    // by their periodic images (copied as they are where there is none).
+    // The first segment starts at the cell itself.
+    int numCand = 0;
+    for (int s = segStart_[c]; s < segStart_[c + 1]; ++s) {
+      const Segment& seg = segments_[s];
+      const int b0 = cellStart_[seg.cellBegin], len = cellStart_[seg.cellEnd] - b0;
+      double* __restrict bx = BX + numCand;
+      double* __restrict by = BY + numCand;
+      double* __restrict bz = BZ + numCand;
+      int* __restrict bb = BB + numCand;
+      if (seg.sx == 0.0 && seg.sy == 0.0 && seg.sz == 0.0) {
+        for (int k = 0; k < len; ++k) bx[k] = X[b0 + k], by[k] = Y[b0 + k], bz[k] = Z[b0 + k];
+      } else {
+        const double sx = seg.sx, sy = seg.sy, sz = seg.sz;
+        for (int k = 0; k < len; ++k)
+          bx[k] = X[b0 + k] + sx, by[k] = Y[b0 + k] + sy, bz[k] = Z[b0 + k] + sz;
+      }
+      for (int k = 0; k < len; ++k) bb[k] = b0 + k;
+      numCand += len;
     }
     int total = 0, numRows = 0;
     for (int a = aBegin; a < aEnd; ++a) {
       const double xa = X[a], ya = Y[a], za = Z[a];
-      // The own cell's segment comes first: there only b > a.
-      begin[0] = a + 1;
-      for (int s = sBegin; s < sEnd; ++s) {
-        const Segment& seg = segments_[s];
-        ox[s - sBegin] = xa - seg.sx;
-        oy[s - sBegin] = ya - seg.sy;
-        oz[s - sBegin] = za - seg.sz;
-      }
-      const int n = scan(X, Y, Z, rc2, segs, hb + total, hs + total);
+      // Own cell: only b > a, the block entries after a's own.
+      const int n = scan(BX, BY, BZ, a - aBegin + 1, numCand, xa, ya, za, rc2, hm);
       if (n == 0) continue;
-      // The displacements of the hits, by the filter's operations.
-      for (int k = total; k < total + n; ++k) {
-        const int b = hb[k], q = hs[k];
-        const double dx = ox[q] - X[b], dy = oy[q] - Y[b], dz = oz[q] - Z[b];
-        ha[k] = a;
-        hx[k] = dx;
-        hy[k] = dy;
-        hz[k] = dz;
-        hr[k] = dx * dx + dy * dy + dz * dz;
+      // The hits, by the filter's operations.
+      for (int k = 0; k < n; ++k) {
+        const int m = hm[k];
+        const double dx = xa - BX[m], dy = ya - BY[m], dz = za - BZ[m];
+        ha[total + k] = a;
+        hb[total + k] = BB[m];
+        hx[total + k] = dx;
+        hy[total + k] = dy;
+        hz[total + k] = dz;
+        hr[total + k] = dx * dx + dy * dy + dz * dz;
       }
       total += n;
       rowEnd[numRows++] = total;

@@ -22,32 +22,20 @@ TEST(KernelDispatch, HitScanFindsTheSameHitsAsThePortableScan) {
   const int n = 203;
   std::vector<double> X(n), Y(n), Z(n);
   for (int i = 0; i < n; ++i) X[i] = u(gen), Y[i] = u(gen), Z[i] = u(gen);
-  // Segments of every length 0..19 (tails of the eight-lane pass) at
-  // shifted origins, one of them empty.
-  std::vector<int> begin, end;
-  std::vector<double> ox, oy, oz;
-  for (int q = 0, b = 0; q < 12; ++q) {
-    const int len = (q * 7) % 20;
-    begin.push_back(b);
-    end.push_back(b + len);
-    b += len;
-    ox.push_back(1.5 + 0.1 * q);
-    oy.push_back(1.5 - 0.05 * q);
-    oz.push_back(1.5);
-  }
-  const dpd::HitSegments seg{12, begin.data(), end.data(), ox.data(), oy.data(), oz.data()};
-  for (double rc2 : {0.25, 1.0, 2.25, 100.0}) {
-    std::vector<int> hb1(n + 16, -1), hs1(n + 16, -1), hb2(n + 16, -2), hs2(n + 16, -2);
-    const int n1 = dpd::hitScanPortable(X.data(), Y.data(), Z.data(), rc2, seg, hb1.data(),
-                                        hs1.data());
-    const int n2 = dpd::hitScan()(X.data(), Y.data(), Z.data(), rc2, seg, hb2.data(), hs2.data());
-    ASSERT_EQ(n1, n2) << "rc2 = " << rc2;
-    EXPECT_GT(n1, 0);
-    for (int k = 0; k < n1; ++k) {
-      EXPECT_EQ(hb1[k], hb2[k]) << "hit " << k << ", rc2 = " << rc2;
-      EXPECT_EQ(hs1[k], hs2[k]) << "hit " << k << ", rc2 = " << rc2;
-    }
-  }
+  // Ranges of every length 0..19 (the tails of the eight-lane pass).
+  for (int begin = 0; begin < 40; begin += 3)
+    for (int len = 0; len < 20; ++len)
+      for (double rc2 : {0.25, 1.0, 2.25, 100.0}) {
+        const int end = begin + len;
+        std::vector<int> h1(n + 16, -1), h2(n + 16, -2);
+        const int n1 = dpd::hitScanPortable(X.data(), Y.data(), Z.data(), begin, end, 1.5, 1.4,
+                                            1.6, rc2, h1.data());
+        const int n2 =
+            dpd::hitScan()(X.data(), Y.data(), Z.data(), begin, end, 1.5, 1.4, 1.6, rc2, h2.data());
+        ASSERT_EQ(n1, n2) << "[" << begin << ", " << end << "), rc2 = " << rc2;
+        if (rc2 == 100.0) EXPECT_EQ(n1, len);  // all within reach
+        for (int k = 0; k < n1; ++k) EXPECT_EQ(h1[k], h2[k]) << "hit " << k;
+      }
 }
 
 TEST(KernelDispatch, PairValuesAreBitwiseTheScalarOnes) {
