@@ -3,7 +3,9 @@
 // dt = 0.04, lambda = 0.5), single core, the same systems as
 // bench/lammps/in.dpd_fluid. Prints one line per size:
 //
-//     ours <N> <steps> <wall s> <cpu s> <particle-steps per cpu s> <kinetic T> <pressure>
+//     ours <N> <steps> <wall s> <cpu s> <particle-steps per cpu s> <kinetic T> <pressure> <kernels>
+//
+// (kernels: avx512 or scalar, the pair kernels chosen on this CPU, dpdPairValues.h)
 //
 // Throughput is per second of process CPU time, so that a machine shared
 // with other jobs does not distort it (on an idle machine cpu ~ wall);
@@ -14,6 +16,7 @@
 // $SPHEROIDFOAM_BENCH_DT overrides dt, $SPHEROIDFOAM_BENCH_SORT_EVERY the
 // array sorting interval (default 20).
 #include "dpdFluid.h"
+#include "kernelChoice.h"
 
 #include <chrono>
 #include <cstdio>
@@ -62,8 +65,8 @@ int main(int argc, char** argv) {
     const double wall = std::chrono::duration<double>(t1 - t0).count();
     const double cpu = (c1.tv_sec - c0.tv_sec) + 1e-9 * (c1.tv_nsec - c0.tv_nsec);
     const int samples = (steps + 9) / 10;
-    std::printf("ours %d %d %.3f %.3f %.4g %.4f %.3f\n", n, steps, wall, cpu,
-                double(n) * steps / cpu, tSum / samples, pSum / samples);
+    std::printf("ours %d %d %.3f %.3f %.4g %.4f %.3f %s\n", n, steps, wall, cpu,
+                double(n) * steps / cpu, tSum / samples, pSum / samples, dpd::dpdKernelName());
     std::fflush(stdout);
   }
   return 0;

@@ -35,7 +35,8 @@ echo
 awk -v sizes="$SIZES" '
   { rate = $6
     if (rate > best[$1, $2]) { best[$1, $2] = rate; T[$1, $2] = $7; P[$1, $2] = $8
-      if ($1 == "lammps") skin[$2] = $9 } }
+      if ($1 == "lammps") skin[$2] = $9 }
+    if ($1 == "ours") kernels = $9 }
   END {
     printf "%9s | %14s %7s %7s | %14s %7s %7s %5s | %6s\n", "N", "ours pstep/s", "T", "P",
            "LAMMPS pstep/s", "T", "P", "skin", "ratio"
@@ -45,4 +46,5 @@ awk -v sizes="$SIZES" '
              best["ours", s], T["ours", s], P["ours", s],
              best["lammps", s], T["lammps", s], P["lammps", s], skin[s],
              best["ours", s] / best["lammps", s] }
+    printf "(our pair kernels: %s)\n", kernels
   }' "$OUT"

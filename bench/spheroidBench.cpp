@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "kernelChoice.h"
 #include "parameterPresets.h"
 #include "sphereMesh.h"
 #include "spheroidModel.h"
@@ -77,8 +78,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: spheroidBench [numSteps >= 4 [repeats >= 1 [shell|core|both]]]\n");
     return 1;
   }
-  std::printf("spheroidBench: %ld / %ld steps, %d repeats, median of CPU time, one core\n",
-              steps, steps / 4, repeats);
+  std::printf("spheroidBench: %ld / %ld steps, %d repeats, median of CPU time, one core, "
+              "%s pair kernels\n",
+              steps, steps / 4, repeats, dpd::dpdKernelName());
   // Recorded figures (bench/README.md, same command, shared 2-vCPU EPYC):
   // printed for comparison only, nothing is checked against them.
   std::printf("recorded 2026-12-14: shell alone 2960-3193 steps/s before issue 3 (commit "
@@ -88,6 +90,7 @@ int main(int argc, char** argv) {
               "load-dependent): shell alone 2286-3851 -> 3604-5643, shell + core "
               "779-1342 -> 967-1525\n");
   if (which != "core") run("shell alone (Table 1)", false, steps, repeats, 5000.0);
-  if (which != "shell") run("shell + core (Table 1)", true, steps / 4, repeats, 1000.0);
+  // Aims: issue 3 (shell alone), issue 27 item 6 (shell + core).
+  if (which != "shell") run("shell + core (Table 1)", true, steps / 4, repeats, 2500.0);
   return 0;
 }

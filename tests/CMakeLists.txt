@@ -9,6 +9,14 @@ target_compile_definitions(dpdCoreTests PRIVATE
   SPHEROIDFOAM_REFERENCE_DATA="${CMAKE_SOURCE_DIR}/../shared/reference-data")
 gtest_discover_tests(dpdCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# The spheroid runs bitwise the same with either kernel implementation
+# (kernelChoice.h): its fingerprint (bench/spheroidFingerprint.cpp) with each.
+add_executable(kernelChoiceFingerprint ${CMAKE_SOURCE_DIR}/bench/spheroidFingerprint.cpp)
+target_link_libraries(kernelChoiceFingerprint PRIVATE dpdCore)
+add_test(NAME unit.kernelChoiceFingerprint
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kernelChoice.sh $<TARGET_FILE:kernelChoiceFingerprint>)
+set_tests_properties(unit.kernelChoiceFingerprint PROPERTIES LABELS unit TIMEOUT 120)
+
 # Unit tests of the other plain-C++ libraries (tests/<part>/CMakeLists.txt)
 foreach(part imagePipeline modelGap)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)

@@ -1,6 +1,7 @@
 // Distance filters of the cell list, portable and AVX-512 (see cellHits.h).
 #include "cellHits.h"
 
+#include "kernelChoice.h"
 #include "simdPack.h"
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -71,17 +72,9 @@ __attribute__((target("avx512f,avx512vl,avx512dq"))) int hitScanAvx512(
 
 HitScan hitScan() {
 #if DPDCORE_HAVE_AVX512_SCAN
-  static const HitScan best = [] {
-    __builtin_cpu_init();
-    return (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-            __builtin_cpu_supports("avx512dq"))
-               ? &hitScanAvx512
-               : &hitScanPortable;
-  }();
-  return best;
-#else
-  return &hitScanPortable;
+  if (avx512Kernels()) return &hitScanAvx512;
 #endif
+  return &hitScanPortable;
 }
 
 }  // namespace dpd

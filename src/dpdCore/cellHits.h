@@ -16,7 +16,7 @@
 //     in speed only:
 //     - scalar/SSE2 (every x86-64 CPU): two candidates at a time in lanes,
 //       branch-free compaction (every candidate is written, hits advance n);
-//     - AVX-512 (F, VL, DQ; chosen at run time when the CPU has them):
+//     - AVX-512 (F, VL, DQ; chosen at run time, kernelChoice.h):
 //       eight at a time, compressed into place with a mask.
 //     hm must have room for end - begin + 8 entries.
 //

@@ -2,6 +2,7 @@
 #include "dpdPairValues.h"
 
 #include "counterRng.h"
+#include "kernelChoice.h"
 
 #include <cmath>
 
@@ -111,11 +112,6 @@ __attribute__((target("avx512f,avx512vl,avx512dq"))) void valuesAvx512(
   }
 }
 
-bool hasAvx512() {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-         __builtin_cpu_supports("avx512dq");
-}
 #endif
 
 }  // namespace
@@ -126,8 +122,7 @@ DpdPairValues dpdPairValuesScalar(bool linearWeight) {
 
 DpdPairValues dpdPairValues(bool linearWeight) {
 #if DPDCORE_HAVE_AVX512_PAIRS
-  static const bool avx512 = hasAvx512();
-  if (avx512) return linearWeight ? &valuesAvx512<true> : &valuesAvx512<false>;
+  if (avx512Kernels()) return linearWeight ? &valuesAvx512<true> : &valuesAvx512<false>;
 #endif
   return dpdPairValuesScalar(linearWeight);
 }

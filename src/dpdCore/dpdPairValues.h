@@ -15,7 +15,7 @@
 //
 //     Two implementations of the same IEEE operations in the same order
 //     (libdpdCore has -ffp-contract=off): scalar, and AVX-512 (F, VL, DQ;
-//     eight pairs at a time, chosen at run time when the CPU has it).
+//     eight pairs at a time, chosen at run time: kernelChoice.h).
 //     Their results are bitwise the same; they differ in speed only.
 //
 // SourceFiles
