@@ -12,9 +12,14 @@
 // vertex normal; as f_ij on i, +kPen (s + delta) n), and the nearest
 // vertex of each core particle within rc (for the bounce-back). Sums in
 // list order, so a run is bitwise the same whichever implementation made
-// the pair values.
+// the pair values, and whether they came in a batch or one by one.
 #ifndef DPDCORE_COREPAIRROW_H
 #define DPDCORE_COREPAIRROW_H
+
+#include "dpdPairValues.h"
+#include "simdPack.h"
+
+#include <cstdint>
 
 namespace dpd {
 
@@ -23,8 +28,39 @@ struct CorePenalty {
   int nv;  // number of shell vertices: core particle j is column j, index j - nv
 };
 
+// Pair k of row i: the pair force g (plus, on vertex rows, the penalty)
+// added to the row's sum fi and taken from particle j; nearest vertex.
+template <bool VertexRow>
+DPDCORE_ALWAYS_INLINE void corePairAdd(const CorePenalty& c, int i, int j, double xx, double xy,
+                                       double xz, double rr, double fx, double fy, double fz,
+                                       const double* __restrict nn, double* __restrict fp,
+                                       double* __restrict nearestR2,
+                                       int* __restrict nearestVertex, double& fix, double& fiy,
+                                       double& fiz) {
+  if constexpr (VertexRow) {
+    // Eq. 6: s = n_vertex . (x_core - x_vertex) = -n . x_ij, s < 0
+    // inside. The penalty acts on the core particle j along -n, i.e.
+    // +kPen (s + delta) n on the vertex i, as the pair force f_ij.
+    const double s = -(nn[0] * xx + nn[1] * xy + nn[2] * xz);
+    if (s > -c.delta) {
+      const double fpen = c.kPen * (s + c.delta);
+      fx += fpen * nn[0];
+      fy += fpen * nn[1];
+      fz += fpen * nn[2];
+    }
+    const int cj = j - c.nv;
+    if (rr < nearestR2[cj]) nearestR2[cj] = rr, nearestVertex[cj] = i;
+  }
+  fix += fx;
+  fiy += fy;
+  fiz += fz;
+  fp[3 * j] -= fx;
+  fp[3 * j + 1] -= fy;
+  fp[3 * j + 2] -= fz;
+}
+
 // Row i with its m partners j (hj) at x_ij (hx, hy, hz, r2 hr), pair
-// values g (gx, gy, gz) and energies e; returns the row's energy.
+// values g (gx, gy, gz) and energies e from a batch; returns the row's energy.
 template <bool VertexRow>
 double corePairRowSums(const CorePenalty& c, int i, int m, const int* __restrict hj,
                        const double* __restrict hx, const double* __restrict hy,
@@ -35,29 +71,38 @@ double corePairRowSums(const CorePenalty& c, int i, int m, const int* __restrict
                        double* __restrict nearestR2, int* __restrict nearestVertex) {
   double fix = 0.0, fiy = 0.0, fiz = 0.0, energy = 0.0;
   for (int k = 0; k < m; ++k) {
-    const int j = hj[k];
     energy += e[k];
-    double fx = gx[k], fy = gy[k], fz = gz[k];
-    if constexpr (VertexRow) {
-      // Eq. 6: s = n_vertex . (x_core - x_vertex) = -n . x_ij, s < 0
-      // inside. The penalty acts on the core particle j along -n, i.e.
-      // +kPen (s + delta) n on the vertex i, as the pair force f_ij.
-      const double s = -(nn[0] * hx[k] + nn[1] * hy[k] + nn[2] * hz[k]);
-      if (s > -c.delta) {
-        const double fpen = c.kPen * (s + c.delta);
-        fx += fpen * nn[0];
-        fy += fpen * nn[1];
-        fz += fpen * nn[2];
-      }
-      const int cj = j - c.nv;
-      if (hr[k] < nearestR2[cj]) nearestR2[cj] = hr[k], nearestVertex[cj] = i;
-    }
-    fix += fx;
-    fiy += fy;
-    fiz += fz;
-    fp[3 * j] -= fx;
-    fp[3 * j + 1] -= fy;
-    fp[3 * j + 2] -= fz;
+    corePairAdd<VertexRow>(c, i, hj[k], hx[k], hy[k], hz[k], hr[k], gx[k], gy[k], gz[k], nn, fp,
+                           nearestR2, nearestVertex, fix, fiy, fiz);
+  }
+  fp[3 * i] += fix;
+  fp[3 * i + 1] += fiy;
+  fp[3 * i + 2] += fiz;
+  return energy;
+}
+
+// The same row with its pair values computed on the way (dpdPairValue):
+// the portable path, one pass and no batch buffers; the same numbers.
+template <bool VertexRow, bool LinearWeight>
+double corePairRowFused(const DpdPairConstants& pc, const CorePenalty& c, int i, int m,
+                        const int* __restrict hj, const double* __restrict hx,
+                        const double* __restrict hy, const double* __restrict hz,
+                        const double* __restrict hr, const double* __restrict vp,
+                        const double* __restrict nn, double* __restrict fp,
+                        double* __restrict nearestR2, int* __restrict nearestVertex) {
+  const double vix = vp[3 * i], viy = vp[3 * i + 1], viz = vp[3 * i + 2];
+  double fix = 0.0, fiy = 0.0, fiz = 0.0, energy = 0.0;
+  for (int k = 0; k < m; ++k) {
+    const int j = hj[k];
+    const double xx = hx[k], xy = hy[k], xz = hz[k], rr = hr[k];
+    const double xv = xx * (vix - vp[3 * j]) + xy * (viy - vp[3 * j + 1]) +
+                      xz * (viz - vp[3 * j + 2]);
+    double fx, fy, fz, e, virial;
+    dpdPairValue<LinearWeight>(pc, xx, xy, xz, rr, xv, static_cast<std::uint32_t>(i),
+                               static_cast<std::uint32_t>(j), fx, fy, fz, e, virial);
+    energy += e;
+    corePairAdd<VertexRow>(c, i, j, xx, xy, xz, rr, fx, fy, fz, nn, fp, nearestR2,
+                           nearestVertex, fix, fiy, fiz);
   }
   fp[3 * i] += fix;
   fp[3 * i + 1] += fiy;

@@ -1,10 +1,7 @@
 // DPD pair values of a batch, scalar and AVX-512 (see dpdPairValues.h).
 #include "dpdPairValues.h"
 
-#include "counterRng.h"
 #include "kernelChoice.h"
-
-#include <cmath>
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
@@ -17,30 +14,45 @@ namespace dpd {
 
 namespace {
 
+// HasIds: identities id[i] (the fluid), else i itself (the core).
+// (Pointers copied into restrict locals: through p, every store to an
+// output would make the compiler reload the inputs.)
+template <bool LinearWeight, bool HasIds>
+void valuesScalarLayout(const DpdPairConstants& c, const DpdPairBatch& p) {
+  const double* __restrict vx = p.vx;
+  const double* __restrict vy = p.vy;
+  const double* __restrict vz = p.vz;
+  const int* __restrict id = p.id;
+  const int* __restrict pa = p.a;
+  const int* __restrict pb = p.b;
+  const double* __restrict hx = p.dx;
+  const double* __restrict hy = p.dy;
+  const double* __restrict hz = p.dz;
+  const double* __restrict hr = p.r2;
+  double* __restrict gx = p.gx;
+  double* __restrict gy = p.gy;
+  double* __restrict gz = p.gz;
+  double* __restrict en = p.energy;
+  double* __restrict vir = p.virial;
+  const long stride = p.vStride;
+  for (int k = 0; k < p.n; ++k) {
+    const int a = pa[k], b = pb[k];
+    const long sa = stride * a, sb = stride * b;
+    const double dx = hx[k], dy = hy[k], dz = hz[k], r2 = hr[k];
+    const double xv = dx * (vx[sa] - vx[sb]) + dy * (vy[sa] - vy[sb]) + dz * (vz[sa] - vz[sb]);
+    const std::uint64_t ida = static_cast<std::uint32_t>(HasIds ? id[a] : a);
+    const std::uint64_t idb = static_cast<std::uint32_t>(HasIds ? id[b] : b);
+    dpdPairValue<LinearWeight>(c, dx, dy, dz, r2, xv, ida, idb, gx[k], gy[k], gz[k], en[k],
+                               vir[k]);
+  }
+}
+
 template <bool LinearWeight>
 void valuesScalar(const DpdPairConstants& c, const DpdPairBatch& p) {
-  for (int k = 0; k < p.n; ++k) {
-    const int a = p.a[k], b = p.b[k];
-    const long sa = static_cast<long>(p.vStride) * a, sb = static_cast<long>(p.vStride) * b;
-    const double dx = p.dx[k], dy = p.dy[k], dz = p.dz[k], r2 = p.r2[k];
-    const double xv =
-        dx * (p.vx[sa] - p.vx[sb]) + dy * (p.vy[sa] - p.vy[sb]) + dz * (p.vz[sa] - p.vz[sb]);
-    const std::uint64_t ida = static_cast<std::uint32_t>(p.id ? p.id[a] : a);
-    const std::uint64_t idb = static_cast<std::uint32_t>(p.id ? p.id[b] : b);
-    const std::uint64_t lo = ida < idb ? ida : idb, hi = ida < idb ? idb : ida;
-    const std::uint64_t bits = splitMix64(c.key + CounterRng::golden * ((lo << 32) | hi));
-    const double xi = static_cast<double>(static_cast<std::int64_t>(bits)) * c.xiScale * c.xiScale2;
-    const double r = std::sqrt(r2);
-    const double invR = r2 > 0.0 ? 1.0 / r : 0.0;
-    const double w = 1.0 - r * c.invRc;
-    const double wR = LinearWeight ? w : std::pow(w, c.wPower);
-    const double fr = (c.a * w + wR * (c.sigma * xi - c.gamma * wR * xv * invR)) * invR;
-    p.gx[k] = fr * dx;
-    p.gy[k] = fr * dy;
-    p.gz[k] = fr * dz;
-    p.energy[k] = c.halfARc * w * w;
-    p.virial[k] = fr * r2;
-  }
+  if (p.id)
+    valuesScalarLayout<LinearWeight, true>(c, p);
+  else
+    valuesScalarLayout<LinearWeight, false>(c, p);
 }
 
 #if DPDCORE_HAVE_AVX512_PAIRS

@@ -23,6 +23,9 @@
 #ifndef DPDCORE_DPDPAIRVALUES_H
 #define DPDCORE_DPDPAIRVALUES_H
 
+#include "counterRng.h"
+
+#include <cmath>
 #include <cstdint>
 
 namespace dpd {
@@ -55,6 +58,27 @@ struct DpdPairBatch {
   double* energy;
   double* virial;
 };
+
+// One pair, the scalar operations of every implementation: x_ab (dx, dy,
+// dz, r2), xv = x_ab . v_ab and the identities give g, energy and virial.
+template <bool LinearWeight>
+inline void dpdPairValue(const DpdPairConstants& c, double dx, double dy, double dz, double r2,
+                         double xv, std::uint64_t ida, std::uint64_t idb, double& gx,
+                         double& gy, double& gz, double& energy, double& virial) {
+  const std::uint64_t lo = ida < idb ? ida : idb, hi = ida < idb ? idb : ida;
+  const std::uint64_t bits = splitMix64(c.key + CounterRng::golden * ((lo << 32) | hi));
+  const double xi = static_cast<double>(static_cast<std::int64_t>(bits)) * c.xiScale * c.xiScale2;
+  const double r = std::sqrt(r2);
+  const double invR = r2 > 0.0 ? 1.0 / r : 0.0;
+  const double w = 1.0 - r * c.invRc;
+  const double wR = LinearWeight ? w : std::pow(w, c.wPower);
+  const double fr = (c.a * w + wR * (c.sigma * xi - c.gamma * wR * xv * invR)) * invR;
+  gx = fr * dx;
+  gy = fr * dy;
+  gz = fr * dz;
+  energy = c.halfARc * w * w;
+  virial = fr * r2;
+}
 
 using DpdPairValues = void (*)(const DpdPairConstants& c, const DpdPairBatch& p);
 

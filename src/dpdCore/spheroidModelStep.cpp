@@ -11,6 +11,7 @@
 #include "corePairRow.h"
 #include "counterRng.h"
 #include "dpdPairValues.h"
+#include "kernelChoice.h"
 #include "shellContainment.h"
 
 namespace {
@@ -77,7 +78,11 @@ void SpheroidModel::pairForces(const Points& x, const Points& v, Points& f) {
                            1.7320508075688772 * 0x1.0p-63,
                            1.0 / std::sqrt(vv_.dt()),
                            CounterRng(options_.seed, step_, rngStream::dpdPair).key()};
-  const DpdPairValues values = dpdPairValues(pp.wPower == 1.0);
+  const bool linear = pp.wPower == 1.0;
+  const DpdPairValues values = dpdPairValues(linear);
+  // AVX-512: the pair values a batch of rows at a time, then the sums;
+  // portable: one pass per row. The same numbers either way.
+  const bool batched = avx512Kernels();
   const CorePenalty pen{penaltyStrength_, penaltyRange_, nv_};
   const int nv = nv_, n = nv_ + nc_;
   const double rc2 = pp.rc * pp.rc;
@@ -137,6 +142,21 @@ void SpheroidModel::pairForces(const Points& x, const Points& v, Points& f) {
       m += (r2 < rc2);
     }
     if (m == total) continue;
+    if (!batched) {  // portable kernels: the row at once (corePairRow.h)
+      const bool vertex = i < nv;
+      const double* nn = vertex ? np + 3 * i : np;
+      if (vertex)
+        energy += linear ? corePairRowFused<true, true>(c, pen, i, m, hj, hx, hy, hz, hr, vp, nn,
+                                                        fp, nr2, nvx)
+                         : corePairRowFused<true, false>(c, pen, i, m, hj, hx, hy, hz, hr, vp,
+                                                         nn, fp, nr2, nvx);
+      else
+        energy += linear ? corePairRowFused<false, true>(c, pen, i, m, hj, hx, hy, hz, hr, vp,
+                                                         nn, fp, nr2, nvx)
+                         : corePairRowFused<false, false>(c, pen, i, m, hj, hx, hy, hz, hr, vp,
+                                                          nn, fp, nr2, nvx);
+      continue;
+    }
     total = m;
     rowI[numRows] = i;
     rowEnd[numRows++] = total;
