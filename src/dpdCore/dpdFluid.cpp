@@ -96,15 +96,9 @@ void DpdFluid::computeForces(const Points& x, const Points& v, Points& f) {
 
   const DpdPairParams& pp = pair_;
   // theta / sqrt(dt) straight from the 64 random bits (uniform, unit variance).
-  const DpdPairConstants c{1.0 / pp.rc,
-                             pp.a,
-                             pp.gamma,
-                             pp.sigma,
-                             0.5 * pp.a * pp.rc,
-                             pp.wPower,
-                             1.7320508075688772 * 0x1.0p-63 / std::sqrt(p_.dt),
-                             1.0,
-                             CounterRng(p_.seed, step_, rngStream::dpdPair).key()};
+  const DpdPairConstants c =
+      DpdPairConstants::of(pp, 1.7320508075688772 * 0x1.0p-63 / std::sqrt(p_.dt), 1.0,
+                           CounterRng(p_.seed, step_, rngStream::dpdPair).key());
   const DpdPairValues values = dpdPairValues(pp.wPower == 1.0);
   const std::size_t cap = cells_.hitCapacity();
   for (auto* buf : {&gxs_, &gys_, &gzs_, &es_, &virs_})

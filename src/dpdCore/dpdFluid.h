@@ -3,8 +3,9 @@
 // and the template for how a model drives the kernels of the core:
 //
 //     state (x, v, f as 3 x N Points) -> VelocityVerlet::step(state, force)
-//     force = cell list build + one sweep over neighbour lists calling the
-//             inline pair kernel (dpdPairForce.h) with counter-RNG noise.
+//     force = cell list build + one sweep over the cells' pairs: their
+//             values a cell at a time (dpdPairValues.h, dpdPairForce.h's
+//             formula, counter-RNG noise), then the sums in list order.
 //
 // Description
 //     N = numParticles particles in a cube of side L = (N / density)^(1/3),

@@ -24,6 +24,7 @@
 #define DPDCORE_DPDPAIRVALUES_H
 
 #include "counterRng.h"
+#include "dpdPairForce.h"
 
 #include <cmath>
 #include <cstdint>
@@ -34,6 +35,12 @@ struct DpdPairConstants {
   double invRc, a, gamma, sigma, halfARc, wPower;
   double xiScale, xiScale2;  // signed 64 random bits -> xi = theta / sqrt(dt)
   std::uint64_t key;         // CounterRng(seed, step, dpdPair).key()
+
+  static DpdPairConstants of(const DpdPairParams& p, double xiScale, double xiScale2,
+                             std::uint64_t key) {
+    return {1.0 / p.rc, p.a,     p.gamma,  p.sigma, 0.5 * p.a * p.rc,
+            p.wPower,   xiScale, xiScale2, key};
+  }
 };
 
 // Inputs: velocity components of particle i at vx[s i], vy[s i], vz[s i]

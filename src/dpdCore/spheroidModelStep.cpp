@@ -69,15 +69,9 @@ void SpheroidModel::pairForces(const Points& x, const Points& v, Points& f) {
 
   const DpdPairParams& pp = corePair_;
   // xi = uniformUnit(bits) / sqrt(dt) (counterRng.h), as two products.
-  const DpdPairConstants c{1.0 / pp.rc,
-                           pp.a,
-                           pp.gamma,
-                           pp.sigma,
-                           0.5 * pp.a * pp.rc,
-                           pp.wPower,
-                           1.7320508075688772 * 0x1.0p-63,
-                           1.0 / std::sqrt(vv_.dt()),
-                           CounterRng(options_.seed, step_, rngStream::dpdPair).key()};
+  const DpdPairConstants c =
+      DpdPairConstants::of(pp, 1.7320508075688772 * 0x1.0p-63, 1.0 / std::sqrt(vv_.dt()),
+                           CounterRng(options_.seed, step_, rngStream::dpdPair).key());
   const bool linear = pp.wPower == 1.0;
   const DpdPairValues values = dpdPairValues(linear);
   // AVX-512: the pair values a batch of rows at a time, then the sums;
