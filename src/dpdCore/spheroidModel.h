@@ -31,7 +31,9 @@
 //
 //     Speed (bench/README.md): the membrane's spring, bending and
 //     viscosity terms run in one pass over the edges (membraneEdgeForces.h),
-//     two edges (or triangles) at a time in SSE2 lanes (simdPack.h).
+//     two edges (or triangles) at a time in SSE2 lanes (simdPack.h); the
+//     core's pair values eight at a time where the CPU has AVX-512
+//     (dpdPairValues.h, kernelChoice.h), with the same results.
 //
 // SourceFiles
 //     spheroidModel.cpp (set-up), spheroidModelStep.cpp (step, forces),
