@@ -17,6 +17,13 @@ add_test(NAME unit.kernelChoiceFingerprint
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kernelChoice.sh $<TARGET_FILE:kernelChoiceFingerprint>)
 set_tests_properties(unit.kernelChoiceFingerprint PROPERTIES LABELS unit TIMEOUT 120)
 
+# The AVX-512 object of libdpdCore shares no symbol with the portable code.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_test(NAME unit.avx512Symbols COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/avx512Symbols.sh
+    ${CMAKE_BINARY_DIR}/src/dpdCore/CMakeFiles/dpdCore.dir/membraneEdgeAvx512.cpp.o)
+  set_tests_properties(unit.avx512Symbols PROPERTIES LABELS unit TIMEOUT 60)
+endif()
+
 # Unit tests of the other plain-C++ libraries (tests/<part>/CMakeLists.txt)
 foreach(part imagePipeline modelGap)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)

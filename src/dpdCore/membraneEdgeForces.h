@@ -17,7 +17,9 @@
 //     the forces and energies summed lane 0 first, so the two give bitwise
 //     the same numbers (membraneLanesTest.cpp), and the same as before the
 //     lanes (the trajectory of bench/spheroidBench's shell did not change
-//     in any bit). Instruction counts per edge: bench/README.md.
+//     in any bit). Instruction counts per edge: bench/README.md. Where the
+//     CPU has AVX-512 (kernelChoice.h), eight edges at a time first, the
+//     same body for an eight-lane type (membraneEdgeAvx512.cpp).
 // The hinges are stored oriented so that their edge runs from v1 = i to
 // v2 = j (a dihedral (v0, v1, v2, v3) and its relabelling (v3, v2, v1, v0)
 // have the same triangles and the same angle theta), so e = d exactly.
@@ -34,10 +36,16 @@
 
 #include "bendingForce.h"
 #include "counterRng.h"
+#include "kernelChoice.h"
 #include "membraneGeometry.h"
 #include "membraneViscosity.h"
 #include "simdPack.h"
 #include "wlcPowSpring.h"
+
+// The eight-edge pass is built on x86-64 (membraneEdgeAvx512.cpp).
+#if defined(__x86_64__) && defined(__GNUC__)
+#define DPDCORE_HAVE_AVX512_EDGES 1
+#endif
 
 namespace dpd {
 
@@ -180,8 +188,15 @@ DPDCORE_ALWAYS_INLINE void membraneEdgeBlock(const EdgePassData& c, const Membra
   }
 }
 
-// The pass: pairs of edges in two lanes where SSE2 is there, the rest
-// one by one; the same forces either way (simdPack.h), bitwise.
+// Edges [0, returned) eight at a time (membraneEdgeAvx512.cpp; call only
+// where avx512Kernels(), kernelChoice.h).
+template <int M, bool PerHinge>
+int membraneEdgeBlocksAvx512(const EdgePassData& c, const MembraneNoise& noise, int numEdges,
+                             double& eSpring, double& eBend);
+
+// The pass: eight edges at a time where the CPU has AVX-512, then pairs
+// of edges in two lanes where SSE2 is there, the rest one by one; the same
+// forces either way (simdPack.h), bitwise.
 template <int M, bool PerHinge>
 MembraneEdgeEnergies membraneEdgeKernel(const std::vector<MembraneEdge>& edges,
                                         const WlcPowSprings& s, const BendingParams& bp,
@@ -209,6 +224,10 @@ MembraneEdgeEnergies membraneEdgeKernel(const std::vector<MembraneEdge>& edges,
   const int ne = static_cast<int>(edges.size());
   int k = 0;
   double eSpring = 0.0, eBend = 0.0;
+#if DPDCORE_HAVE_AVX512_EDGES
+  if (lanes && avx512Kernels())
+    k = membraneEdgeBlocksAvx512<M, PerHinge>(c, noise, ne, eSpring, eBend);
+#endif
 #if DPDCORE_HAVE_D2
   if (lanes)
     for (; k + 1 < ne; k += 2)

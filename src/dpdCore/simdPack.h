@@ -58,16 +58,22 @@ struct Pack<double> {
 };
 inline double sqrt(double a) { return std::sqrt(a); }
 
+// A lane type L wrapping one register R, and its arithmetic from the
+// intrinsics with prefix P (_mm for SSE2, _mm512 for AVX-512): each an
+// IEEE operation lane by lane, -a exact (a sign flip).
+#define DPDCORE_LANE_TYPE(L, R, P)                                                    \
+  struct L {                                                                          \
+    R v;                                                                              \
+  };                                                                                  \
+  inline L operator+(L a, L b) { return {P##_add_pd(a.v, b.v)}; }                     \
+  inline L operator-(L a, L b) { return {P##_sub_pd(a.v, b.v)}; }                     \
+  inline L operator*(L a, L b) { return {P##_mul_pd(a.v, b.v)}; }                     \
+  inline L operator/(L a, L b) { return {P##_div_pd(a.v, b.v)}; }                     \
+  inline L operator-(L a) { return {P##_xor_pd(a.v, P##_set1_pd(-0.0))}; }             \
+  inline L sqrt(L a) { return {P##_sqrt_pd(a.v)}; }
+
 #if DPDCORE_HAVE_D2
-struct D2 {
-  __m128d v;
-};
-inline D2 operator+(D2 a, D2 b) { return {_mm_add_pd(a.v, b.v)}; }
-inline D2 operator-(D2 a, D2 b) { return {_mm_sub_pd(a.v, b.v)}; }
-inline D2 operator*(D2 a, D2 b) { return {_mm_mul_pd(a.v, b.v)}; }
-inline D2 operator/(D2 a, D2 b) { return {_mm_div_pd(a.v, b.v)}; }
-inline D2 operator-(D2 a) { return {_mm_xor_pd(a.v, _mm_set1_pd(-0.0))}; }  // exact -a
-inline D2 sqrt(D2 a) { return {_mm_sqrt_pd(a.v)}; }
+DPDCORE_LANE_TYPE(D2, __m128d, _mm)
 
 template <>
 struct Pack<D2> {
