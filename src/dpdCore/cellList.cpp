@@ -179,22 +179,21 @@ void CellList::build(const Points& x, double rc, const CellBox& box) {
     zs_[a] = wrap(x(2, i), 2);
   }
 
-  // Longest candidate list of one particle, and of all particles of one
-  // cell, for the hit scratch buffers (with room for the 8 entries that a
-  // filter may write past its last hit, cellHits.h).
-  int maxCand = 0, maxCellCand = 0, maxCount = 0;
+  // Longest candidate list of one particle (a cell's block), for the
+  // scratch buffers. The pair buffers hold several particles' lists (a
+  // batch is cut when the next list might not fit, forEachCellHits), with
+  // room for the 8 entries that a filter may write past its last hit.
+  int maxCand = 0, maxCount = 0;
   for (int c = 0; c < numCells; ++c) {
     int cand = 0;
     for (int s = segStart_[c]; s < segStart_[c + 1]; ++s)
       cand += cellStart_[segments_[s].cellEnd] - cellStart_[segments_[s].cellBegin];
-    const int count = cellStart_[c + 1] - cellStart_[c];
     maxCand = std::max(maxCand, cand);
-    maxCellCand = std::max(maxCellCand, count * cand);
-    maxCount = std::max(maxCount, count);
+    maxCount = std::max(maxCount, cellStart_[c + 1] - cellStart_[c]);
   }
   maxCandidates_ = maxCand;
-  if (static_cast<int>(hitB_.size()) < maxCellCand + 16) {
-    const std::size_t cap = static_cast<std::size_t>(maxCellCand) + maxCellCand / 2 + 16;
+  if (static_cast<int>(hitB_.size()) < 2 * maxCand + pairBatchMin + 16) {
+    const std::size_t cap = 3 * static_cast<std::size_t>(maxCand) + pairBatchMin + 16;
     for (auto* v : {&hitA_, &hitB_}) v->resize(cap);
     for (auto* v : {&hitX_, &hitY_, &hitZ_, &hitR2_}) v->resize(cap);
   }

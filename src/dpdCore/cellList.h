@@ -80,7 +80,8 @@ class CellList {
   void forEachNeighbourList(Fn&& fn) const;
 
   // The same lists, a cell at a time (for kernels that work on many pairs
-  // at once): the rows of the cell's particles that have neighbours,
+  // at once; a cell too crowded for the buffers comes in several parts):
+  // the rows of the cell's particles that have neighbours,
   //   fn(int numRows, const int* rowEnd, int numPairs, const int* a,
   //      const int* b, const double* dx, const double* dy, const double* dz,
   //      const double* r2)
@@ -128,8 +129,9 @@ class CellList {
   std::vector<Segment> segments_;
   std::vector<double> xs_, ys_, zs_;
   int maxCandidates_ = 0;
-  // Scratch for one particle's neighbour list (mutable: reused by the const
-  // loops; a CellList is therefore not shared between threads).
+  static constexpr int pairBatchMin = 4096;  // pairs a batch can always hold
+  // Scratch for one cell's candidate block and pairs (mutable: reused by
+  // the const loops; a CellList is therefore not shared between threads).
   mutable std::vector<int> hitA_, hitB_, hitM_, rowEnd_;
   mutable std::vector<double> blockX_, blockY_, blockZ_;  // one cell's candidates
   mutable std::vector<int> blockB_;
@@ -183,7 +185,13 @@ void CellList::forEachCellHits(Fn&& fn) const {
       numCand += len;
     }
     int total = 0, numRows = 0;
+    const int room = static_cast<int>(hitB_.size()) - 8;
     for (int a = aBegin; a < aEnd; ++a) {
+      // A crowded cell's pairs go in several batches (bounded memory).
+      if (total + numCand > room && numRows > 0) {
+        fn(numRows, rowEnd, total, ha, hb, hx, hy, hz, hr);
+        total = numRows = 0;
+      }
       const double xa = X[a], ya = Y[a], za = Z[a];
       // Own cell: only b > a, the block entries after a's own.
       const int n = scan(BX, BY, BZ, a - aBegin + 1, numCand, xa, ya, za, rc2, hm);

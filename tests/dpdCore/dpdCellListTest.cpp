@@ -117,6 +117,33 @@ TEST(DpdCellList, OpenBoundingBoxMatchesBruteForce) {
   expectSamePairs(bruteForce(x, 1.0, box), fromCellList(cl));
 }
 
+TEST(DpdCellList, CrowdedCellComesInSeveralBatches) {
+  // 2500 points in one cell: far more pairs than the pair buffers hold at
+  // once (cellList.h, forEachCellHits), so the cell's rows are cut into
+  // batches; every pair once, and each row in one piece.
+  const CellBox box = CellBox::open();
+  CellList cl;
+  const Points x = randomPoints(2500, Vec3(0, 0, 0), Vec3(0.5, 0.5, 0.5), 30);
+  cl.build(x, 1.0, box);
+  expectSamePairs(bruteForce(x, 1.0, box), fromCellList(cl));
+  int batches = 0, rows = 0;
+  std::vector<int> seen(2500, 0);
+  cl.forEachCellHits([&](int numRows, const int* rowEnd, int numPairs, const int* a,
+                         const int*, const double*, const double*, const double*,
+                         const double*) {
+    ++batches;
+    EXPECT_EQ(rowEnd[numRows - 1], numPairs);
+    for (int r = 0, k = 0; r < numRows; k = rowEnd[r++]) {
+      ++rows;
+      ++seen[a[k]];
+      for (int q = k; q < rowEnd[r]; ++q) EXPECT_EQ(a[q], a[k]);
+    }
+  });
+  EXPECT_GT(batches, 1);
+  EXPECT_EQ(rows, 2499);  // every particle but the last has partners after it
+  for (int i = 0; i < 2499; ++i) EXPECT_LE(seen[i], 1) << "row " << i << " was split";
+}
+
 TEST(DpdCellList, MixedPeriodicAndOpen) {
   CellBox box;
   box.periodic = {{true, false, true}};
