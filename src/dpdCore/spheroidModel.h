@@ -37,6 +37,7 @@
 //
 // SourceFiles
 //     spheroidModel.cpp (set-up), spheroidModelStep.cpp (step, forces),
+//     spheroidModelShare.cpp (the pair work shared among ranks),
 //     spheroidModelState.cpp (restart, finiteness, observables)
 #ifndef DPDCORE_SPHEROIDMODEL_H
 #define DPDCORE_SPHEROIDMODEL_H
@@ -51,9 +52,11 @@
 #include "membraneViscosity.h"
 #include "patchLoad.h"
 #include "spheroidParameters.h"
+#include "slabPartition.h"
 #include "velocityVerlet.h"
 #include "verletList.h"
 #include "wlcPowSpring.h"
+#include "workShare.h"
 
 namespace dpd {
 
@@ -91,10 +94,12 @@ struct SpheroidEnergies {
 
 // Time [s, steady clock] spent in each phase of the force evaluations and
 // step(), summed over the steps: the membrane forces (shell), the core pairs with the
-// containment penalty, the bounce-back, the external callback (load and
-// coupling) and the integrator's drift and kick
+// containment penalty, their all-gather among ranks (setWorkShare; with
+// the wait for the slowest rank), the bounce-back, the external callback
+// (load and coupling) and the integrator's drift and kick
 struct StepTimes {
-  double shell = 0, corePairs = 0, bounceBack = 0, external = 0, integrator = 0;
+  double shell = 0, corePairs = 0, pairExchange = 0, bounceBack = 0, external = 0,
+         integrator = 0;
 };
 
 class SpheroidModel {
@@ -117,6 +122,12 @@ class SpheroidModel {
                 const SpheroidModelOptions& options = {});
 
   void setLoad(PatchLoad load) { load_ = std::move(load); }
+  // Share the core's pair work among the ranks that each step this model
+  // together (workShare.h): each rank sums the pair forces on its slab of
+  // the particles (slabPartition.h) in the serial order, then one
+  // all-gather per force evaluation. Bitwise the serial run on any number
+  // of ranks; the membrane and the integrator stay replicated.
+  void setWorkShare(WorkShare share);
   void setExternalForce(ExternalForce f) { external_ = std::move(f); }
 
   // One time step dt. Throws InstabilityError on NaN or a spring past lmax.
@@ -169,6 +180,8 @@ class SpheroidModel {
  private:
   void computeForces(const Points& x, const Points& v, Points& f);
   void pairForces(const Points& x, const Points& v, Points& f);
+  void shareRows(const Points& x);       // spheroidModelShare.cpp
+  void gatherPairForces(Points& f);      // spheroidModelShare.cpp
   void bounceBack();
   void fillCore();
   void relaxCore();
@@ -202,6 +215,13 @@ class SpheroidModel {
   std::vector<double> pairGx_, pairGy_, pairGz_, pairE_, pairVirial_;
   std::vector<int> nearestVertex_;
   std::vector<double> nearestR2_;
+  // The shared pair work (setWorkShare): this rank's rows of the pair list
+  // (the pairs with an end in its slab), each row's energy, the exchange
+  WorkShare share_;
+  SlabPartition slabs_;
+  bool rowsShared_ = false;
+  std::vector<int> shareRowStart_, shareNeighbours_, shareCounts_;
+  std::vector<double> rowEnergy_, shareSend_, shareRecv_;
 };
 
 }  // namespace dpd

@@ -36,9 +36,10 @@ void SpheroidModel::computeForces(const Points& x, const Points& v, Points& f) {
   double t1 = clockSeconds();
   times_.shell += t1 - t0;
 
+  const double exchanged = times_.pairExchange;
   pairForces(x, v, f);
   t0 = clockSeconds();
-  times_.corePairs += t0 - t1;
+  times_.corePairs += t0 - t1 - (times_.pairExchange - exchanged);
   load_.apply(x, nv_, f);
   if (external_) external_(x, v, time(), f);
   times_.external += clockSeconds() - t0;
@@ -54,7 +55,14 @@ void SpheroidModel::pairForces(const Points& x, const Points& v, Points& f) {
   // moved more than skin/2; no vertex-vertex pairs (membrane terms only).
   // Its canonical order makes the sums below independent of when it was
   // built, so a run is bitwise the same for any skin.
-  if (pairs_.needsRebuild(x)) pairs_.build(x, corePair_.rc, neighbourSkin_, nv_);
+  if (pairs_.needsRebuild(x)) {
+    pairs_.build(x, corePair_.rc, neighbourSkin_, nv_);
+    rowsShared_ = false;
+  }
+  // Shared among ranks: this rank's rows only (spheroidModelShare.cpp)
+  const bool shared = share_.shared();
+  if (shared && !rowsShared_) shareRows(x);
+  if (shared) std::fill(rowEnergy_.begin(), rowEnergy_.end(), 0.0);
   const int maxRow = pairs_.maxRowLength();
   // Rows are gathered into batches of about pairBatch pairs: enough for the
   // vector kernel to run in full passes, few enough to stay in cache.
@@ -80,8 +88,9 @@ void SpheroidModel::pairForces(const Points& x, const Points& v, Points& f) {
   const CorePenalty pen{penaltyStrength_, penaltyRange_, nv_};
   const int nv = nv_, n = nv_ + nc_;
   const double rc2 = pp.rc * pp.rc;
-  const int* rowStart = pairs_.rowStarts();
-  const int* nb = pairs_.neighbours();
+  const int* rowStart = shared ? shareRowStart_.data() : pairs_.rowStarts();
+  const int* nb = shared ? shareNeighbours_.data() : pairs_.neighbours();
+  double* rowEnergy = rowEnergy_.data();
   const double* __restrict xp = x.data();
   const double* vp = v.data();
   const double* np = normal_.data();
@@ -109,10 +118,13 @@ void SpheroidModel::pairForces(const Points& x, const Points& v, Points& f) {
       const double* gy = pairGy_.data() + k;
       const double* gz = pairGz_.data() + k;
       const double* e = pairE_.data() + k;
-      energy += i < nv ? corePairRowSums<true>(pen, i, m, hj + k, hx + k, hy + k, hz + k, hr + k,
-                                               gx, gy, gz, e, np + 3 * i, fp, nr2, nvx)
-                       : corePairRowSums<false>(pen, i, m, hj + k, hx + k, hy + k, hz + k,
-                                                hr + k, gx, gy, gz, e, np, fp, nr2, nvx);
+      const double rowE =
+          i < nv ? corePairRowSums<true>(pen, i, m, hj + k, hx + k, hy + k, hz + k, hr + k, gx,
+                                         gy, gz, e, np + 3 * i, fp, nr2, nvx)
+                 : corePairRowSums<false>(pen, i, m, hj + k, hx + k, hy + k, hz + k, hr + k, gx,
+                                          gy, gz, e, np, fp, nr2, nvx);
+      energy += rowE;
+      if (shared) rowEnergy[i] = rowE;
     }
     total = numRows = 0;
   };
@@ -127,7 +139,6 @@ void SpheroidModel::pairForces(const Points& x, const Points& v, Points& f) {
       const int j = nb[k];
       const double dx = xix - xp[3 * j], dy = xiy - xp[3 * j + 1], dz = xiz - xp[3 * j + 2];
       const double r2 = dx * dx + dy * dy + dz * dz;
-      hi[m] = i;
       hj[m] = j;
       hx[m] = dx;
       hy[m] = dy;
@@ -139,18 +150,22 @@ void SpheroidModel::pairForces(const Points& x, const Points& v, Points& f) {
     if (!batched) {  // portable kernels: the row at once (corePairRow.h)
       const bool vertex = i < nv;
       const double* nn = vertex ? np + 3 * i : np;
+      double rowE;
       if (vertex)
-        energy += linear ? corePairRowFused<true, true>(c, pen, i, m, hj, hx, hy, hz, hr, vp, nn,
-                                                        fp, nr2, nvx)
-                         : corePairRowFused<true, false>(c, pen, i, m, hj, hx, hy, hz, hr, vp,
-                                                         nn, fp, nr2, nvx);
+        rowE = linear ? corePairRowFused<true, true>(c, pen, i, m, hj, hx, hy, hz, hr, vp, nn, fp,
+                                                     nr2, nvx)
+                      : corePairRowFused<true, false>(c, pen, i, m, hj, hx, hy, hz, hr, vp, nn, fp,
+                                                      nr2, nvx);
       else
-        energy += linear ? corePairRowFused<false, true>(c, pen, i, m, hj, hx, hy, hz, hr, vp,
-                                                         nn, fp, nr2, nvx)
-                         : corePairRowFused<false, false>(c, pen, i, m, hj, hx, hy, hz, hr, vp,
-                                                          nn, fp, nr2, nvx);
+        rowE = linear ? corePairRowFused<false, true>(c, pen, i, m, hj, hx, hy, hz, hr, vp, nn,
+                                                      fp, nr2, nvx)
+                      : corePairRowFused<false, false>(c, pen, i, m, hj, hx, hy, hz, hr, vp, nn,
+                                                       fp, nr2, nvx);
+      energy += rowE;
+      if (shared) rowEnergy[i] = rowE;
       continue;
     }
+    std::fill(hi + total, hi + m, i);  // the row of each pair, for the batch
     total = m;
     rowI[numRows] = i;
     rowEnd[numRows++] = total;
@@ -158,6 +173,11 @@ void SpheroidModel::pairForces(const Points& x, const Points& v, Points& f) {
   }
   if (total > 0) flush();
   energies_.corePairs = energy;
+  if (shared) {
+    const double t0 = clockSeconds();
+    gatherPairForces(f);
+    times_.pairExchange += clockSeconds() - t0;
+  }
 }
 
 void SpheroidModel::bounceBack() {
