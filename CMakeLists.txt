@@ -8,6 +8,11 @@ project(spheroidFoam CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# The build tree's programs (tests, benchmarks) load the build tree's
+# libraries even where LD_LIBRARY_PATH (OpenFOAM's environment) names an
+# older installed copy: DT_RPATH, which precedes LD_LIBRARY_PATH, instead
+# of DT_RUNPATH, which does not.
+add_link_options("LINKER:--disable-new-dtags")
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()

@@ -81,14 +81,6 @@ int main(int argc, char** argv) {
   std::printf("spheroidBench: %ld / %ld steps, %d repeats, median of CPU time, one core, "
               "%s pair kernels\n",
               steps, steps / 4, repeats, dpd::dpdKernelName());
-  // Recorded figures (bench/README.md, same command, shared 2-vCPU EPYC):
-  // printed for comparison only, nothing is checked against them.
-  std::printf("recorded 2026-12-14: shell alone 2960-3193 steps/s before issue 3 (commit "
-              "5bfbf25), 3282-3520 after (branch speed); shell + core 529-559 before, "
-              "1141-1210 after\n"
-              "recorded 2026-12-14, branch speed4 against commit 49d9759 (alternate runs, "
-              "load-dependent): shell alone 2286-3851 -> 3604-5643, shell + core "
-              "779-1342 -> 967-1525\n");
   if (which != "core") run("shell alone (Table 1)", false, steps, repeats, 5000.0);
   // Aims: issue 3 (shell alone), issue 27 item 6 (shell + core).
   if (which != "shell") run("shell + core (Table 1)", true, steps / 4, repeats, 2500.0);

@@ -191,7 +191,6 @@ void CellList::build(const Points& x, double rc, const CellBox& box) {
     maxCand = std::max(maxCand, cand);
     maxCount = std::max(maxCount, cellStart_[c + 1] - cellStart_[c]);
   }
-  maxCandidates_ = maxCand;
   if (static_cast<int>(hitB_.size()) < 2 * maxCand + pairBatchMin + 16) {
     const std::size_t cap = 3 * static_cast<std::size_t>(maxCand) + pairBatchMin + 16;
     for (auto* v : {&hitA_, &hitB_}) v->resize(cap);

@@ -128,7 +128,6 @@ class CellList {
   std::vector<int> cellOf_, cellStart_, order_, segStart_;
   std::vector<Segment> segments_;
   std::vector<double> xs_, ys_, zs_;
-  int maxCandidates_ = 0;
   static constexpr int pairBatchMin = 4096;  // pairs a batch can always hold
   // Scratch for one cell's candidate block and pairs (mutable: reused by
   // the const loops; a CellList is therefore not shared between threads).
