@@ -48,6 +48,8 @@ expectFail misspelt "foamDictionary -entry coupling/relaxationTme -set 1e-3 $sp 
 expectFail noRho "foamDictionary -entry rho -remove constant/transportProperties >/dev/null" \
     "rho" "transportProperties"
 expectFail noCentre "foamDictionary -entry centre -remove $sp >/dev/null" "centre"
+expectFail shareDpdWork "foamDictionary -entry shareDpdWork -add maybe $sp >/dev/null" \
+    "maybe" "shareDpdWork" "spheroidProperties"
 expectFail outsideMesh "foamDictionary -entry centre -set '(300e-6 60e-6 60e-6)' $sp >/dev/null" \
     "outside the mesh"
 expectFail overlapsWall "blockMesh -dict system/blockMeshDict.walls > log.blockMesh 2>&1;

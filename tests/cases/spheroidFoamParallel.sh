@@ -6,7 +6,8 @@
 # holds the whole spheroid and the random numbers are counter-based, so
 # the runs differ only by the linear solvers (tolerances 1e-12 on p, 1e-14
 # on U here): the spheroid positions agree to 1e-9 of the diameter and the
-# fluid velocity to 1e-8 of its maximum. About 40 s.
+# fluid velocity to 1e-8 of its maximum. Then the DPD work shared among
+# the ranks against each rank doing all of it: bitwise the same. About 1 min.
 # processors: 2   (2 MPI ranks; ctest gives them the 2 cores to themselves)
 . "$(dirname "$0")/caseTestFunctions"
 
@@ -79,3 +80,48 @@ rc=$(cat "$c/rc")
 grep -q "processor1: .*missing positions" "$c/log.second" \
     || fail "no message naming processor1 and the missing positions (see $c/log.second)"
 pass "a state missing on processor1 refused on every rank (exit $rc)"
+
+# The DPD work shared among the ranks (shareDpdWork, the default: each
+# computes the core pairs and the wall contact of its share of the
+# particles, then one all-gather) against every rank computing all of it,
+# on the same 2 ranks: the walled box, a core, the wall contact with the
+# film on the membrane and its noise, the capsule launched at the wall
+# and along it. Owner-computes sums every force in the serial order, so
+# the two runs must agree bit for bit.
+shared() {  # shared <case> <shareDpdWork>
+    cd "$1" || exit 1
+    cp -r 0.orig 0 && blockMesh -dict system/blockMeshDict.walls > log.blockMesh 2>&1 || exit 1
+    sp=constant/spheroidProperties
+    foamDictionary -entry centre -set "(60e-6 22e-6 60e-6)" $sp >/dev/null
+    foamDictionary -entry velocity -set "(2e-3 -2e-3 0)" $sp >/dev/null
+    foamDictionary -entry core -set "{ enabled true; numberDensity 9.26e15; cutoff 6e-6; }" $sp >/dev/null
+    foamDictionary -entry wall -set \
+        "{ range 3e-6; strength 1e-9; lubrication { actsOn membrane; thermalNoise true; } }" $sp >/dev/null
+    foamDictionary -entry shareDpdWork -set "$2" $sp >/dev/null
+    foamDictionary -entry writePrecision -set 17 system/controlDict >/dev/null
+    foamDictionary -entry endTime -set 1e-3 system/controlDict >/dev/null
+    decomposePar > log.decomposePar 2>&1 || exit 1
+    mpirun -np 2 spheroidFoam -parallel > log.spheroidFoam 2>&1
+}
+a=$(copyTutorial spheroidBox spheroidFoamParallel.shared)
+b=$(copyTutorial spheroidBox spheroidFoamParallel.replicated)
+(shared "$a" true) || fail "shared DPD work: the run failed (see $a)"
+(shared "$b" false) || fail "replicated DPD work: the run failed (see $b)"
+grep -q "DPD work (core pairs, wall contact) shared among 2 processors" "$a/log.spheroidFoam" \
+    || fail "shareDpdWork true: the log does not say the work is shared (see $a)"
+grep -q "DPD work .* shared" "$b/log.spheroidFoam" && fail "shareDpdWork false: the work was shared (see $b)"
+nc=$(awk '/^core particles N = n V0tot/ { print $NF; exit }' "$a/log.spheroidFoam")
+assertLess 100 "${nc:-0}" "a core of more than 100 particles"
+nmax=$(grep -v '^#' "$a/postProcessing/spheroid/0/wall.dat" | awk '$3 > m { m = $3 } END { print m + 0 }')
+assertLess 0 "$nmax" "vertices came into the wall's contact range"
+t=0.001
+for f in positions velocities; do
+    for p in processor0 processor1; do
+        [ -f "$a/$p/$t/spheroid/$f" ] || fail "no $p/$t/spheroid/$f (see $a)"
+        cmp -s "$a/$p/$t/spheroid/$f" "$b/processor0/$t/spheroid/$f" \
+            || fail "shared and replicated DPD work differ: $p/$t/spheroid/$f (see $a, $b)"
+    done
+done
+cmp -s "$a/$t/U" "$b/$t/U" 2>/dev/null || cmp -s "$a/processor0/$t/U" "$b/processor0/$t/U" \
+    || fail "shared and replicated DPD work: the fluid differs (processor0/$t/U)"
+pass "shared DPD work ($nc core particles, up to $nmax vertices in wall contact): bitwise the replicated run on both ranks"

@@ -26,6 +26,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "immersedSpheroid.H"
+#include "pstreamWorkShare.H"
 #include "spheroidEntryChecks.H"
 #include "IOdictionary.H"
 
@@ -47,7 +48,8 @@ namespace
     // (viscosityRatio: only to say where it moved)
     const Foam::wordList immersedEntries
     ({
-        "centre", "velocity", "kernel", "coupling", "wall", "viscosityRatio"
+        "centre", "velocity", "kernel", "coupling", "wall", "shareDpdWork",
+        "viscosityRatio"
     });
 }
 
@@ -275,6 +277,22 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
     createCoupling(X);
     startCoupling();
     attachCouplingForce();
+
+    // In parallel each processor computes the core's pairs and the wall
+    // contact of its share of the particles, bitwise as one would
+    const bool share =
+        dict.getOrDefault<bool>("shareDpdWork", true, keyType::LITERAL);
+    if (share && Pstream::parRun())
+    {
+        const dpd::WorkShare ws(pstreamWorkShare());
+        host_->model().setWorkShare(ws);
+        if (wall_.valid())
+        {
+            wall_->setWorkShare(ws);
+        }
+        Info<< "DPD work (core pairs, wall contact) shared among "
+            << ws.numRanks << " processors" << nl;
+    }
 
     uSI_.setSize(nv, Zero);
     FfluidSI_.setSize(nv, Zero);

@@ -87,6 +87,7 @@ Usage
         coupling  | sub-dictionary: spheroidCoupling         | no  | noSlip
         coupling/nSubSteps | DPD sub-steps per fluid step    | no  | ceil(deltaT/dt_stable)
         wall      | sub-dictionary: spheroidWallContact     | no  | no contact
+        shareDpdWork | in parallel: each processor computes the core pairs and wall contact of its share of the particles (dpd::WorkShare), bitwise the same as all on each | no | true
     \endtable
     constant/transportProperties: \c rho [kg/m3] is required; an interior
     viscosity is its transportModel spheroidMixture (the old entry

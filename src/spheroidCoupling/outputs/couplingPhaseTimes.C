@@ -74,7 +74,8 @@ void Foam::couplingPhaseTimes::summary
     // sub-steps' CPU time)
     const dpd::StepTimes& st = model.stepTimes();
     const scalar dpdClock =
-        st.shell + st.corePairs + st.bounceBack + st.external + st.integrator;
+        st.shell + st.corePairs + st.pairExchange + st.bounceBack
+      + st.external + st.integrator;
     const scalar dpdScale = dpdSubSteps/max(dpdClock, VSMALL);
     const List<Tuple2<word, scalar>> phases
     ({
@@ -84,6 +85,7 @@ void Foam::couplingPhaseTimes::summary
         {"dpdSubSteps", dpdSubSteps},
         {"dpdShell", dpdScale*st.shell},
         {"dpdCorePairsAndContainment", dpdScale*st.corePairs},
+        {"dpdCorePairsExchange", dpdScale*st.pairExchange},
         {"dpdBounceBack", dpdScale*st.bounceBack},
         {"dpdWallContact", dpdScale*wallClock},
         {"dpdLoadAndCoupling", dpdScale*(st.external - wallClock)},

@@ -47,8 +47,10 @@ Description
     The wall patches' faces are gathered onto every processor once, at
     construction (triangulated, the boundary's outward orientation kept),
     and searched with an indexedOctree (triSurfaceSearch), so every
-    processor computes the same forces for the whole shell. The wall takes
-    the reaction. A vertex still beyond the search radius since its last
+    processor can compute the forces for the whole shell; with a work share
+    (setWorkShare, dpd::WorkShare) each computes those of its block of
+    vertices and one all-gather gives every processor all of them, bitwise
+    as if one had computed them. The wall takes the reaction. A vertex still beyond the search radius since its last
     search is not searched again (exact; DebugSwitches
     { spheroidWallContact 1; } checks it). At start, check() refuses a
     shell that crosses a wall.
@@ -103,6 +105,7 @@ SourceFiles
 #include "spheroidParameters.h"
 #include "wallLubrication.h"
 #include "types.h"
+#include "workShare.h"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -160,6 +163,10 @@ class spheroidWallContact
         //  -1: search again)
         mutable pointField searchedAt_;
         mutable scalarField clearance_;
+
+        //- The processors' blocks of vertices, and their all-gather
+        dpd::WorkShare share_;
+        mutable dpd::ColumnBlockGather gather_;
 
 
     // Private Member Functions
@@ -275,9 +282,18 @@ public:
         //- Gather the wall cells' velocity (resolvedPart measured)
         void updateWallVelocity(const volVectorField& U) const;
 
+        //- Share the vertices among the processors (workShare.h): each
+        //  computes its block's forces in addForces, which then gathers
+        void setWorkShare(const dpd::WorkShare& share)
+        {
+            share_ = share;
+        }
+
         //- Add the wall forces on the shell vertices 0..nShell-1 at x with
         //  velocities v (model units) to f (model units), the film's noise
-        //  that of DPD step `step`; returns the number in contact
+        //  that of DPD step `step`; returns the number in contact (of this
+        //  processor's block, with a work share). Collective with a work
+        //  share: every processor calls it
         label addForces
         (
             const dpd::Points& x,

@@ -111,7 +111,10 @@ Foam::label Foam::spheroidWallContact::addForces
     // (debug: the forces of a search of every vertex, to compare)
     const dpd::Points fBefore(debug ? f : dpd::Points());
 
-    for (label i = 0; i < nShell; ++i)
+    // This processor's block of the vertices (all of them unshared)
+    const label iBegin = share_.blockBegin(nShell);
+    const label iEnd = share_.blockEnd(nShell);
+    for (label i = iBegin; i < iEnd; ++i)
     {
         const point X(L*x(0, i), L*x(1, i), L*x(2, i));
         if
@@ -139,7 +142,7 @@ Foam::label Foam::spheroidWallContact::addForces
     {
         dpd::Points fAll(fBefore);
         label nAll = 0;
-        for (label i = 0; i < nShell; ++i)
+        for (label i = iBegin; i < iEnd; ++i)
         {
             const point X(L*x(0, i), L*x(1, i), L*x(2, i));
             vector dir;
@@ -161,6 +164,9 @@ Foam::label Foam::spheroidWallContact::addForces
                 << exit(FatalError);
         }
     }
+
+    // Every processor's block to every processor
+    gather_(share_, f, nShell);
     return nContact;
 }
 
