@@ -2,7 +2,12 @@
 // Table 1 parameters), the shell alone and with its ~6000-particle core,
 // on one core. Prints figures; asserts nothing.
 //
-//   spheroidBench [numSteps [repeats [shell|core|both]]]   (defaults 2000, 5, both)
+//   spheroidBench [numSteps [repeats [shell|core|both|shared]]]   (defaults 2000, 5, both)
+//
+// "shared": shell + core serially and on 2 thread ranks that share the
+// core's pair work (SpheroidModel::setWorkShare, threadAllGather.h), in
+// wall-clock time (the process's CPU time sums the threads); the pairs'
+// phase per step beside it. Run it on an otherwise idle machine.
 //
 // ("shell" or "core" runs one case only, e.g. under
 //  valgrind --tool=callgrind --toggle-collect='dpd::SpheroidModel::step()'.)
@@ -19,13 +24,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "kernelChoice.h"
 #include "parameterPresets.h"
 #include "sphereMesh.h"
 #include "spheroidModel.h"
+#include "threadAllGather.h"
 
 namespace {
 
@@ -68,15 +76,60 @@ void run(const char* name, bool withCore, long steps, int repeats, double aim) {
               med * n, aim, med >= aim ? "met" : "NOT met");
 }
 
+// Shell + core serially and on numRanks threads sharing the pair work:
+// median wall-clock steps/s over the repeats, and the pairs' phase
+// (pairs + all-gather) per step of rank 0
+void runShared(long steps, int repeats, int numRanks) {
+  dpd::SpheroidParameters in = dpd::paperTable1();
+  const dpd::TriMesh mesh = dpd::makeSphere(in.numVertices, 0.5 * in.d0Model);
+  const dpd::ModelParameters p = dpd::deriveModelParameters(in, dpd::referenceShape(mesh));
+  dpd::ThreadAllGather gather(numRanks);
+  for (int ranks : {1, numRanks}) {
+    std::vector<std::unique_ptr<dpd::SpheroidModel>> m;
+    for (int r = 0; r < ranks; ++r) {
+      m.push_back(std::make_unique<dpd::SpheroidModel>(p, mesh));
+      if (ranks > 1) m.back()->setWorkShare(gather.share(r));
+    }
+    std::vector<double> rate, pairs, exchange;
+    for (int k = 0; k <= repeats; ++k) {  // k = 0: warm-up
+      const dpd::StepTimes t0 = m[0]->stepTimes();
+      const auto w0 = std::chrono::steady_clock::now();
+      std::vector<std::thread> threads;
+      for (int r = 0; r < ranks; ++r) threads.emplace_back([&m, r, steps] { m[r]->advance(steps); });
+      for (auto& t : threads) t.join();
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+      if (k == 0) continue;
+      rate.push_back(steps / wall);
+      pairs.push_back((m[0]->stepTimes().corePairs - t0.corePairs) / steps);
+      exchange.push_back((m[0]->stepTimes().pairExchange - t0.pairExchange) / steps);
+    }
+    std::printf("shell + core, %d rank%s     %8.0f steps/s wall (min %6.0f max %6.0f)  "
+                "pairs %.3g s/step, their all-gather %.3g s/step\n",
+                ranks, ranks > 1 ? "s" : " ", median(rate),
+                *std::min_element(rate.begin(), rate.end()),
+                *std::max_element(rate.begin(), rate.end()), median(pairs), median(exchange));
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const long steps = argc > 1 ? std::atol(argv[1]) : 2000;
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 5;
   const std::string which = argc > 3 ? argv[3] : "both";
-  if (steps < 4 || repeats < 1 || (which != "both" && which != "shell" && which != "core")) {
-    std::fprintf(stderr, "usage: spheroidBench [numSteps >= 4 [repeats >= 1 [shell|core|both]]]\n");
+  if (steps < 4 || repeats < 1 ||
+      (which != "both" && which != "shell" && which != "core" && which != "shared")) {
+    std::fprintf(stderr,
+                 "usage: spheroidBench [numSteps >= 4 [repeats >= 1 [shell|core|both|shared]]]\n");
     return 1;
+  }
+  if (which == "shared") {
+    std::printf("spheroidBench shared: %ld steps, %d repeats, median of wall-clock time, %s "
+                "pair kernels\n",
+                steps / 4, repeats, dpd::dpdKernelName());
+    runShared(steps / 4, repeats, 2);
+    return 0;
   }
   std::printf("spheroidBench: %ld / %ld steps, %d repeats, median of CPU time, one core, "
               "%s pair kernels\n",

@@ -1,67 +1,20 @@
 // The core's pair work shared among ranks (workShare.h, slabPartition.h,
-// SpheroidModel::setWorkShare): ranks are threads here, with an all-gather
-// through shared memory; a run on 2 or 3 ranks must be bitwise the serial
+// SpheroidModel::setWorkShare): ranks are threads here, with the all-gather
+// of threadAllGather.h; a run on 2 or 3 ranks must be bitwise the serial
 // run on every rank.
 #include <gtest/gtest.h>
 
-#include <condition_variable>
-#include <mutex>
+#include <algorithm>
+#include <memory>
 #include <thread>
 
 #include "parameterPresets.h"
 #include "sphereMesh.h"
 #include "spheroidModel.h"
+#include "threadAllGather.h"
 
 namespace dpd {
 namespace {
-
-// An all-gather among R threads: each writes its block into one buffer,
-// all wait, each copies the buffer, all wait again (so that no rank
-// overwrites it while another still reads).
-class ThreadAllGather {
- public:
-  explicit ThreadAllGather(int numRanks) : numRanks_(numRanks) {}
-
-  WorkShare share(int rank) {
-    WorkShare s;
-    s.rank = rank;
-    s.numRanks = numRanks_;
-    s.allGather = [this, rank](const double* send, const int* counts, double* recv) {
-      int offset = 0, total = 0;
-      for (int r = 0; r < numRanks_; ++r) (r < rank ? offset : total) += counts[r];
-      total += offset;
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (static_cast<int>(buffer_.size()) < total) buffer_.resize(total);
-        std::copy(send, send + counts[rank], buffer_.begin() + offset);
-      }
-      barrier();
-      std::copy(buffer_.begin(), buffer_.begin() + total, recv);
-      barrier();
-    };
-    return s;
-  }
-
- private:
-  void barrier() {
-    std::unique_lock<std::mutex> lock(mutex_);
-    const long round = round_;
-    if (++waiting_ == numRanks_) {
-      waiting_ = 0;
-      ++round_;
-      cv_.notify_all();
-    } else {
-      cv_.wait(lock, [&] { return round_ != round; });
-    }
-  }
-
-  int numRanks_;
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  int waiting_ = 0;
-  long round_ = 0;
-  std::vector<double> buffer_;
-};
 
 // The paper's material at 120 um, 362 vertices, ~440 core particles
 // (a thin skin, so that the pair list and the slabs are rebuilt often)
