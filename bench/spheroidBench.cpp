@@ -49,12 +49,21 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// The paper's spheroid (Table 1), with or without its core
+struct PaperSpheroid {
+  dpd::TriMesh mesh;
+  dpd::ModelParameters params;
+  explicit PaperSpheroid(bool withCore) {
+    dpd::SpheroidParameters in = dpd::paperTable1();
+    in.hasCore = withCore;
+    mesh = dpd::makeSphere(in.numVertices, 0.5 * in.d0Model);
+    params = dpd::deriveModelParameters(in, dpd::referenceShape(mesh));
+  }
+};
+
 void run(const char* name, bool withCore, long steps, int repeats, double aim) {
-  dpd::SpheroidParameters in = dpd::paperTable1();
-  in.hasCore = withCore;
-  const dpd::TriMesh mesh = dpd::makeSphere(in.numVertices, 0.5 * in.d0Model);
-  const dpd::ModelParameters p = dpd::deriveModelParameters(in, dpd::referenceShape(mesh));
-  dpd::SpheroidModel model(p, mesh);
+  const PaperSpheroid s(withCore);
+  dpd::SpheroidModel model(s.params, s.mesh);
   model.advance(100);  // warm-up
   std::vector<double> cpuRate, wallRate;
   for (int r = 0; r < repeats; ++r) {
@@ -80,14 +89,12 @@ void run(const char* name, bool withCore, long steps, int repeats, double aim) {
 // median wall-clock steps/s over the repeats, and the pairs' phase
 // (pairs + all-gather) per step of rank 0
 void runShared(long steps, int repeats, int numRanks) {
-  dpd::SpheroidParameters in = dpd::paperTable1();
-  const dpd::TriMesh mesh = dpd::makeSphere(in.numVertices, 0.5 * in.d0Model);
-  const dpd::ModelParameters p = dpd::deriveModelParameters(in, dpd::referenceShape(mesh));
+  const PaperSpheroid s(true);
   dpd::ThreadAllGather gather(numRanks);
   for (int ranks : {1, numRanks}) {
     std::vector<std::unique_ptr<dpd::SpheroidModel>> m;
     for (int r = 0; r < ranks; ++r) {
-      m.push_back(std::make_unique<dpd::SpheroidModel>(p, mesh));
+      m.push_back(std::make_unique<dpd::SpheroidModel>(s.params, s.mesh));
       if (ranks > 1) m.back()->setWorkShare(gather.share(r));
     }
     std::vector<double> rate, pairs, exchange;

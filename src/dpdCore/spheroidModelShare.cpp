@@ -40,6 +40,9 @@ void SpheroidModel::shareRows(const Points& x) {
     }
     shareRowStart_[i + 1] = m;
   }
+  // The all-gather's counts: f, the row's energy, the nearest vertex
+  shareCounts_.resize(share_.numRanks);
+  for (int r = 0; r < share_.numRanks; ++r) shareCounts_[r] = 5 * slabs_.numMembers(r);
   rowsShared_ = true;
 }
 
@@ -47,10 +50,8 @@ void SpheroidModel::shareRows(const Points& x) {
 // vertices, to every rank; the energy summed over the rows in list order,
 // as the serial loop does.
 void SpheroidModel::gatherPairForces(Points& f) {
-  constexpr int w = 5;  // f, the row's energy, the nearest vertex
+  constexpr int w = 5;  // per particle, as shareRows counts them
   const int R = share_.numRanks, n = nv_ + nc_;
-  shareCounts_.resize(R);
-  for (int r = 0; r < R; ++r) shareCounts_[r] = w * slabs_.numMembers(r);
   const int* mine = slabs_.members(share_.rank);
   const int numMine = slabs_.numMembers(share_.rank);
   shareSend_.resize(static_cast<std::size_t>(w) * numMine);
