@@ -15,7 +15,8 @@
 # far than with the contact alone. Every run has the debug switch of
 # spheroidWallContact on: each DPD step compares the wall forces, in which
 # the vertices still beyond the search radius are not searched again, with
-# those of a search of every vertex, and stops on any difference. About
+# those of a search of every vertex, and stops on any difference; so does
+# the nearest-wall distance the log and wall.dat report each step. About
 # 3 min.
 . "$(dirname "$0")/caseTestFunctions"
 

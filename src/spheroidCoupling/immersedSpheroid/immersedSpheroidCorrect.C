@@ -262,16 +262,9 @@ void Foam::immersedSpheroid::report(const volVectorField& U) const
 
     if (wall_.valid())
     {
-        const pointField X(shellPoints());
-        scalar dMin = GREAT;
         label n = 0;
-        forAll(X, i)
-        {
-            vector dir;
-            const scalar d = wall_->distance(X[i], 10*wall_->range(), dir);
-            dMin = min(dMin, d);
-            n += (d < wall_->range());
-        }
+        const scalar dMin =
+            wall_->nearestWall(shellPoints(), 10*wall_->range(), n);
         Info<< "Spheroid: nearest wall distance " << dMin << " m, "
             << n << " vertices in the contact range" << endl;
         vector F = Zero;

@@ -253,4 +253,79 @@ void Foam::spheroidWallContact::check(const pointField& X) const
 }
 
 
+Foam::scalar Foam::spheroidWallContact::nearestWall
+(
+    const pointField& X,
+    const scalar maxDist,
+    label& nInRange
+) const
+{
+    // A vertex last found D from every wall that has moved s since is at
+    // least D - s away (triangle inequality). The search goes to 2 maxDist,
+    // so that a vertex beyond maxDist is searched again only after it has
+    // moved maxDist; min(D, maxDist) is what a search to maxDist returns
+    if (nearestAt_.size() != X.size())
+    {
+        nearestAt_ = X;
+        nearestClearance_.setSize(X.size());
+        nearestClearance_ = -GREAT;
+    }
+    scalarField bound(X.size());
+    forAll(X, i)
+    {
+        bound[i] = nearestClearance_[i] - mag(X[i] - nearestAt_[i]);
+    }
+
+    scalar dMin = maxDist;
+    nInRange = 0;
+    const auto search = [&](const label i)
+    {
+        vector dir;
+        nearestAt_[i] = X[i];
+        nearestClearance_[i] = distance(X[i], 2*maxDist, dir);
+        bound[i] = GREAT;
+        const scalar d = min(nearestClearance_[i], maxDist);
+        dMin = min(dMin, d);
+        nInRange += (d < range_);
+    };
+    // Those that may be in range, then those that may be the nearest
+    forAll(X, i)
+    {
+        if (bound[i] < range_)
+        {
+            search(i);
+        }
+    }
+    forAll(X, i)
+    {
+        if (bound[i] < dMin)
+        {
+            search(i);
+        }
+    }
+
+    if (debug)
+    {
+        scalar dAll = GREAT;
+        label nAll = 0;
+        forAll(X, i)
+        {
+            vector dir;
+            const scalar d = distance(X[i], maxDist, dir);
+            dAll = min(dAll, d);
+            nAll += (d < range_);
+        }
+        if (dAll != dMin || nAll != nInRange)
+        {
+            FatalErrorInFunction
+                << "The nearest wall distance with the skipped searches, "
+                << dMin << " m (" << nInRange << " vertices in range),"
+                << " differs from that of a search of every vertex, " << dAll
+                << " m (" << nAll << ")" << exit(FatalError);
+        }
+    }
+    return dMin;
+}
+
+
 // ************************************************************************* //

@@ -164,6 +164,11 @@ class spheroidWallContact
         mutable pointField searchedAt_;
         mutable scalarField clearance_;
 
+        //- The same for nearestWall: where each vertex was at its last
+        //  search [m] and its distance then (searched to 2 maxDist) [m]
+        mutable pointField nearestAt_;
+        mutable scalarField nearestClearance_;
+
         //- The processors' blocks of vertices, and their all-gather
         dpd::WorkShare share_;
         mutable dpd::ColumnBlockGather gather_;
@@ -319,6 +324,18 @@ public:
         //- FatalError if a vertex of X [m] crosses a wall; Info of the
         //  smallest wall distance
         void check(const pointField& X) const;
+
+        //- The smallest signed wall distance [m] of the vertices X, up to
+        //  maxDist (as distance(X[i], maxDist) would give it), and in
+        //  nInRange how many are nearer than the range; searches only the
+        //  vertices whose last distance, less their move since, leaves
+        //  them possibly in range or nearer than the nearest found
+        scalar nearestWall
+        (
+            const pointField& X,
+            const scalar maxDist,
+            label& nInRange
+        ) const;
 };
 
 
