@@ -28,6 +28,7 @@ packages=(
     openfoam        # ESI v1912 binaries and libraries (/usr/lib)
     g++ make cmake flex dpkg-dev bzip2 xz-utils
     gmsh            # channel meshes
+    python3-gmsh python3-numpy  # bin/spheroidChannelFromCAD (gmsh Python API, CAD import)
     libeigen3-dev   # DPD core
     openmpi-bin libopenmpi-dev
     libgtest-dev    # unit tests
