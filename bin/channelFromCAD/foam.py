@@ -52,6 +52,9 @@ def toFoam(msh, scale):
         raise InputError("constant/polyMesh", None, "checkMesh failed (see log.checkMesh):\n"
                          + "\n".join(failed[:10]))
     m = re.search(r"Total volume = ([-0-9.eE+]+)", text)
+    if m is None:
+        raise InputError("log.checkMesh", None, "no 'Total volume' line: cannot compare the "
+                         "mesh volume with the CAD's")
     return float(m.group(1).rstrip(".")), text
 
 
