@@ -29,6 +29,7 @@ packages=(
     g++ make cmake flex dpkg-dev bzip2 xz-utils
     gmsh            # channel meshes
     python3-gmsh python3-numpy  # bin/spheroidChannelFromCAD (gmsh Python API, CAD import)
+    occt-draw       # tests: IGES and named-face STEP files written by OpenCASCADE
     libeigen3-dev   # DPD core
     openmpi-bin libopenmpi-dev
     libgtest-dev    # unit tests

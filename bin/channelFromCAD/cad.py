@@ -17,14 +17,14 @@ import gmsh
 import numpy as np
 
 from .dictionary import InputError
-from . import surface
 
 OCC_UNITS = {"m": "M", "mm": "MM", "um": "UM"}
 METRES = {"m": 1.0, "mm": 1e-3, "um": 1e-6}
 
 
 def readStl(path):
-    """Points (3 per facet) and facets of an ASCII or binary STL file."""
+    """Points (3 per facet) and facets of an ASCII or binary STL file, and
+    the name of the solid of each facet (ASCII: solid <name>; else "")."""
     with open(path, "rb") as f:
         data = f.read()
     n = struct.unpack("<I", data[80:84])[0] if len(data) >= 84 else -1
@@ -32,24 +32,49 @@ def readStl(path):
         rec = np.frombuffer(data[84:], dtype=np.dtype([("n", "<f4", 3), ("v", "<f4", (3, 3)),
                                                         ("a", "<u2")]), count=n)
         pts = rec["v"].reshape(-1, 3).astype(float)
+        solids = [""]*n
     else:
         words = data.decode("ascii", "replace").split()
-        idx = [i for i, w in enumerate(words) if w == "vertex"]
-        pts = np.array([[float(words[i + 1]), float(words[i + 2]), float(words[i + 3])]
-                        for i in idx]).reshape(-1, 3)
-    if len(pts) == 0 or len(pts) % 3:
+        xyz, solids, solid = [], [], ""
+        for i, w in enumerate(words):
+            if w == "solid":
+                solid = words[i + 1] if i + 1 < len(words) and words[i + 1] != "facet" else ""
+            elif w == "vertex":
+                xyz.append([float(words[i + 1]), float(words[i + 2]), float(words[i + 3])])
+            elif w == "endfacet":
+                solids.append(solid)
+        pts = np.array(xyz).reshape(-1, 3)
+    if len(pts) == 0 or len(pts) % 3 or len(solids) != len(pts)//3:
         raise InputError(path, None, "not an STL file (no facets found)")
-    return pts, np.arange(len(pts)).reshape(-1, 3)
+    return pts, np.arange(len(pts)).reshape(-1, 3), solids
+
+
+def writeStl(path, pts, tris):
+    """One ASCII solid of the facets (the coordinates exact: %.17g)."""
+    with open(path, "w") as f:
+        f.write("solid device\n")
+        for t in tris:
+            f.write("facet normal 0 0 0\n outer loop\n")
+            for p in pts[t]:
+                f.write("  vertex %.17g %.17g %.17g\n" % tuple(p))
+            f.write(" endloop\nendfacet\n")
+        f.write("endsolid device\n")
 
 
 def importStep(path, unit):
     """The solid of a STEP/IGES file in the unit `unit` (OCC converts from
-    the file's own unit, keeping its tolerances). Returns the volume tag."""
-    gmsh.option.setString("Geometry.OCCTargetUnit", OCC_UNITS[unit])
+    the file's own unit, keeping its tolerances). gmsh 4.8 cannot set the
+    target unit of its IGES reader: an IGES file is read in OCC's default
+    unit, mm, and scaled to `unit`. Returns the volume tag."""
+    iges = path.lower().endswith((".iges", ".igs"))
+    gmsh.option.setString("Geometry.OCCTargetUnit", "" if iges else OCC_UNITS[unit])
     try:
         gmsh.model.occ.importShapes(path)
     except Exception as e:
         raise InputError(path, None, "OpenCASCADE cannot read it: %s" % e)
+    if iges and unit != "mm":
+        k = METRES["mm"]/METRES[unit]
+        gmsh.model.occ.dilate(gmsh.model.occ.getEntities(), 0, 0, 0, k, k, k)
     gmsh.model.occ.synchronize()
     vols = gmsh.model.getEntities(3)
     if not vols:
@@ -62,13 +87,16 @@ def importStep(path, unit):
     return vols[0][1]
 
 
-def importStl(path):
+def importStl(path, solidNames=None):
     """The STL as discrete surfaces (sharp edges above 40 deg split them),
-    reparametrised for remeshing, and a volume inside them."""
+    reparametrised for remeshing, and a volume inside them. solidNames
+    (a faceNames.StlSolidNames) learns which surfaces each solid became."""
     gmsh.merge(path)
     gmsh.model.mesh.classifySurfaces(40*math.pi/180, True, True, math.pi)
     gmsh.model.mesh.createGeometry()
     surfs = [s[1] for s in gmsh.model.getEntities(2)]
+    if solidNames is not None:
+        solidNames.surfaces(surfs)
     loop = gmsh.model.geo.addSurfaceLoop(surfs)
     vol = gmsh.model.geo.addVolume([loop])
     gmsh.model.geo.synchronize()
@@ -102,18 +130,22 @@ def onPlane(points, point, normal, tol):
     return np.abs((points - np.asarray(point, float)) @ n) <= tol
 
 
-def classify(surfs, planes, names, tol, dictPath):
+def classify(surfs, planes, names, tol, dictPath, stepNames=None, noNames=""):
     """Surfaces of each of `planes` {patch: (point, normal) or None} or
-    `names` {patch: name}; the others are walls."""
+    `names` {patch: name}: gmsh's entity and physical names and, for a
+    STEP or STL file, its face names (`stepNames`, a faceNames object);
+    the others are walls. `noNames`: why a file may have no names, for the error."""
     groups = {}
     for patch in ("inlet", "outlet"):
         found = []
         if names.get(patch):
-            found = surfacesNamed(names[patch], surfs)
+            found = surfacesNamed(names[patch], surfs, stepNames, dictPath, patch)
             if not found:
+                known = cadNames(surfs, stepNames)
                 raise InputError(dictPath, patch + "/name", "no face or physical group named "
                                  "'%s' in the CAD file (its names: %s)"
-                                 % (names[patch], " ".join(cadNames(surfs)) or "none"))
+                                 % (names[patch], " ".join(known) if known
+                                    else "none" + noNames))
         else:
             point, normal = planes[patch]
             for s in surfs:
@@ -133,17 +165,19 @@ def classify(surfs, planes, names, tol, dictPath):
     return groups
 
 
-def cadNames(surfs):
+def cadNames(surfs, stepNames=None):
     names = [gmsh.model.getPhysicalName(2, t) for _, t in gmsh.model.getPhysicalGroups(2)]
     for s in surfs:
         try:
             names.append(gmsh.model.getEntityName(2, s))
         except Exception:
             pass
+    if stepNames is not None:
+        names += stepNames.names()
     return sorted({n.split("/")[-1] for n in names if n})
 
 
-def surfacesNamed(name, surfs):
+def surfacesNamed(name, surfs, stepNames, dictPath, patch):
     out = []
     for _, t in gmsh.model.getPhysicalGroups(2):
         if gmsh.model.getPhysicalName(2, t) == name:
@@ -154,6 +188,13 @@ def surfacesNamed(name, surfs):
                 out.append(s)
         except Exception:
             pass
+    if stepNames is not None:
+        found, unmatched = stepNames.surfacesNamed(name, surfs)
+        if unmatched:
+            raise InputError(dictPath, patch + "/name", "%d of %s named '%s' match no "
+                             "surface that gmsh meshes (%s); give the %s as a plane"
+                             % (unmatched, stepNames.what, name, stepNames.unmatched, patch))
+        out += found
     return sorted(set(out) & set(surfs))
 
 
