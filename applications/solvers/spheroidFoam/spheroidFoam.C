@@ -98,7 +98,7 @@ int main(int argc, char *argv[])
     spheroidFoam::checkParallelLaunch(args);
     spheroidFoam::checkControlDict(args);   // before Time divides by them
     #include "createTime.H"
-    immersedSpheroid::checkStartTime(runTime);  // a write cut short
+    immersedSpheroidSet::checkStartTime(runTime);   // a write cut short
     #include "createMesh.H"
     #include "createControl.H"
     #include "createTimeControls.H"

@@ -42,15 +42,44 @@ namespace Foam
     defineTypeNameAndDebug(immersedSpheroid, 0);
 }
 
-namespace
+const Foam::wordList& Foam::immersedSpheroid::entries()
 {
-    // Top-level entries of constant/spheroidProperties read here
     // (viscosityRatio: only to say where it moved)
-    const Foam::wordList immersedEntries
+    static const wordList e
     ({
         "centre", "velocity", "kernel", "coupling", "wall", "shareDpdWork",
         "viscosityRatio"
     });
+    return e;
+}
+
+
+Foam::label Foam::immersedSpheroid::subSteps
+(
+    const spheroidProperties& props,
+    const scalar deltaT
+)
+{
+    using namespace spheroidFoam;
+
+    const dpd::ModelParameters p0 = props.modelParameters(-1);
+    const dpd::TimeStepEstimate est = dpd::estimateTimeStep(p0);
+    const scalar stable = p0.units.timeToSI(est.stable);
+
+    const dictionary& cd = props.dict().subOrEmptyDict("coupling");
+    const label nMin = label(std::ceil(deltaT/stable*(1 - 1e-12)));
+    const label n = getLabelOrDefault(cd, "nSubSteps", nMin, 1);
+    if (n < nMin)
+    {
+        FatalIOErrorInFunction(cd)
+            << "Entry 'nSubSteps' = " << n << " in " << cd.name()
+            << " gives a DPD step deltaT/nSubSteps = " << deltaT/n
+            << " s above the stable DPD step " << stable << " s (timeStepSafety "
+            << est.safety << " x the limit of the " << est.limitingTerm.c_str()
+            << "): use nSubSteps >= " << nMin
+            << exit(FatalIOError);
+    }
+    return n;
 }
 
 
@@ -113,27 +142,14 @@ void Foam::immersedSpheroid::readControls()
             << exit(FatalIOError);
     }
 
-    // The DPD step: deltaT/nSub, below the stable step
+    // The DPD step: deltaT/nSub, below the stable step (a set's common
+    // nSub is at least each body's subSteps())
     deltaT_ = runTime_.deltaTValue();
+    nSub_ = nSubFixed_ > 0 ? nSubFixed_ : subSteps(props_, deltaT_);
     const dpd::ModelParameters p0 = props_.modelParameters(-1);
     const dpd::TimeStepEstimate est = dpd::estimateTimeStep(p0);
-    const dpd::UnitScaling& u = p0.units;
-    const scalar stable = u.timeToSI(est.stable);
-
-    const dictionary& cd = dict.subOrEmptyDict("coupling");
-    const label nMin = label(std::ceil(deltaT_/stable*(1 - 1e-12)));
-    nSub_ = getLabelOrDefault(cd, "nSubSteps", nMin, 1);
-    if (nSub_ < nMin)
-    {
-        FatalIOErrorInFunction(cd)
-            << "Entry 'nSubSteps' = " << nSub_ << " in " << cd.name()
-            << " gives a DPD step deltaT/nSubSteps = " << deltaT_/nSub_
-            << " s above the stable DPD step " << stable << " s (timeStepSafety "
-            << est.safety << " x the limit of the " << est.limitingTerm.c_str()
-            << "): use nSubSteps >= " << nMin
-            << exit(FatalIOError);
-    }
-    params_ = props_.modelParameters(u.timeToModel(deltaT_/nSub_));
+    const scalar stable = p0.units.timeToSI(est.stable);
+    params_ = props_.modelParameters(p0.units.timeToModel(deltaT_/nSub_));
 
     Info<< nl << dpd::derivedPropertiesTable(params_).c_str() << nl
         << "Fluid step deltaT = " << deltaT_ << " s = " << nSub_
@@ -174,7 +190,8 @@ void Foam::immersedSpheroid::createModel()
     {
         OStringStream title;
         title
-            << "spheroidFoam, case " << runTime_.caseName() << ": " << nv
+            << "spheroidFoam, case " << runTime_.caseName() << bodyWords().c_str()
+            << ": " << nv
             << " shell vertices, " << host_->model().numCore()
             << " core particles,"
             << " deltaT " << deltaT_ << " s = " << nSub_ << " DPD steps, seed "
@@ -225,7 +242,7 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
 :
     runTime_(runTime),
     mesh_(mesh),
-    props_(runTime, immersedEntries),
+    props_(runTime, entries()),
     rho_(0),
     deltaT_(0),
     nSub_(1),
@@ -233,7 +250,48 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
     host_(),
     active_(false),
     Fext_(dpd::Vec3::Zero()),
-    lastFext_(dpd::Vec3::Zero())
+    lastFext_(dpd::Vec3::Zero()),
+    Jext_(dpd::Vec3::Zero()),
+    inSet_(false),
+    nSubFixed_(-1)
+{
+    construct();
+}
+
+
+Foam::immersedSpheroid::immersedSpheroid
+(
+    Time& runTime,
+    const fvMesh& mesh,
+    const dictionary& bodyDict,
+    const word& body,
+    const label nSubSteps
+)
+:
+    runTime_(runTime),
+    mesh_(mesh),
+    props_(runTime, bodyDict, body, entries()),
+    rho_(0),
+    deltaT_(0),
+    nSub_(1),
+    params_(),
+    host_(),
+    active_(false),
+    Fext_(dpd::Vec3::Zero()),
+    lastFext_(dpd::Vec3::Zero()),
+    Jext_(dpd::Vec3::Zero()),
+    inSet_(true),
+    nSubFixed_(nSubSteps)
+{
+    construct();
+}
+
+
+Foam::immersedSpheroid::~immersedSpheroid()
+{}
+
+
+void Foam::immersedSpheroid::construct()
 {
     const dictionary& dict = props_.dict();
     if (!dict.found("centre", keyType::LITERAL))
@@ -272,7 +330,7 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
         );
         wall_->check(X);
     }
-    files_.reset(new immersedSpheroidFiles(runTime_, withWall));
+    files_.reset(new immersedSpheroidFiles(runTime_, withWall, props_.body()));
 
     createCoupling(X);
     startCoupling();
@@ -304,8 +362,10 @@ Foam::immersedSpheroid::immersedSpheroid(Time& runTime, const fvMesh& mesh)
 }
 
 
-Foam::immersedSpheroid::~immersedSpheroid()
-{}
+std::string Foam::immersedSpheroid::bodyWords() const
+{
+    return props_.body().empty() ? "" : " of body " + props_.body();
+}
 
 
 // ************************************************************************* //

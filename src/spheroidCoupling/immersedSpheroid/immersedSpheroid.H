@@ -53,6 +53,12 @@ Description
     spheroid->write();              // state, VTK, dat, cloud
     \endverbatim
 
+    A named body of a set (immersedSpheroidSet) is built from its own
+    dictionary and the set's number of sub-steps; it writes under its name
+    (spheroidState::bodyDir, spheroidDataWriter::outputDir), and its
+    owner advances it in phases (beginStep, subStep, endSubSteps,
+    spreadForce), marks the written times complete and writes the cloud.
+
     Restart: \<time\>/spheroid/ holds the model state (spheroidState) and
     the file \c coupling (the last coupling force and the coupling's own
     state): a run started from a written time continues the spheroid
@@ -118,6 +124,7 @@ SourceFiles
 
 #include "fvMesh.H"
 #include "volFields.H"
+#include "DynamicList.H"
 
 #include <memory>
 
@@ -125,6 +132,8 @@ SourceFiles
 
 namespace Foam
 {
+
+class passiveParticleCloud;
 
 /*---------------------------------------------------------------------------*\
                        Class immersedSpheroid Declaration
@@ -185,14 +194,35 @@ class immersedSpheroid
         dpd::Points lastFc_;
 
         //- Force of the walls and the load on the shell at the last
-        //  evaluation [model], and at the start of the step
-        dpd::Vec3 Fext_, lastFext_;
+        //  evaluation [model], and at the start of the step; its impulse
+        //  over the step
+        dpd::Vec3 Fext_, lastFext_, Jext_;
+
+        //- The coupling force before the current sub-step
+        dpd::Points FcOld_;
+
+        //- Contact force of the other bodies of a set on the shell
+        //  vertices [model] (setContactForce; empty: none)
+        dpd::Points contact_;
+
+        //- A body of a set (immersedSpheroidSet): its owner marks the
+        //  written times complete, once every body wrote
+        bool inSet_;
+
+        //- The set's common number of sub-steps (<= 0: this body's own)
+        label nSubFixed_;
 
 
     // Private Member Functions
 
         //- Read rho, the DPD step; the parameters
         void readControls();
+
+        //- Build everything from props_ (both constructors)
+        void construct();
+
+        //- " of body <name>" for a body of a set, else empty
+        std::string bodyWords() const;
 
         //- Build the model: fresh or from the state at the start time
         void createModel();
@@ -206,9 +236,6 @@ class immersedSpheroid
         //- The model's external force: the load, the walls, the coupling
         void attachCouplingForce();
 
-        //- Shell vertex positions [m]
-        tmp<pointField> shellPoints() const;
-
         //- Stop on a failed fluid step, after writing the start of the step
         //  (fluid and spheroid)
         void failStep(const dpd::InstabilityError& err);
@@ -218,13 +245,10 @@ class immersedSpheroid
         //  (collective; starts the next row's interval)
         scalarList membraneFluxes();
 
-        //- Write state, coupling, outputs at the current time
-        void writeAll();
-
         //- Write the coupling file
         void writeCoupling(const dpd::Points& Fc) const;
 
-        //- Write the lagrangian cloud
+        //- Write the lagrangian cloud of this spheroid alone
         void writeCloud() const;
 
 
@@ -239,6 +263,17 @@ public:
         //- Construct for the case; reads constant/spheroidProperties
         immersedSpheroid(Time& runTime, const fvMesh& mesh);
 
+        //- A named body of a set (immersedSpheroidSet): its dictionary,
+        //  and the set's common number of DPD sub-steps per fluid step
+        immersedSpheroid
+        (
+            Time& runTime,
+            const fvMesh& mesh,
+            const dictionary& bodyDict,
+            const word& body,
+            const label nSubSteps
+        );
+
         //- No copy construct
         immersedSpheroid(const immersedSpheroid&) = delete;
 
@@ -252,10 +287,22 @@ public:
         //  constant/spheroidProperties
         static autoPtr<immersedSpheroid> New(Time& runTime, const fvMesh& mesh);
 
+        //- Does the case have a constant/spheroidProperties? FatalError if
+        //  it is not a dictionary
+        static bool found(const Time& runTime);
+
         //- Before the fluid fields are read: refuse a start time that a
         //  kill cut short, naming the last complete one (a case with
         //  constant/spheroidProperties; spheroidState::continues)
         static void checkStartTime(const Time& runTime);
+
+        //- The DPD sub-steps per fluid step deltaT of the spheroid of
+        //  props: coupling/nSubSteps, or the fewest that keep the DPD step
+        //  stable; FatalIOError on an entry below that
+        static label subSteps(const spheroidProperties& props, const scalar deltaT);
+
+        //- The top-level entries of a spheroid's dictionary read here
+        static const wordList& entries();
 
 
     //- Destructor
@@ -270,9 +317,84 @@ public:
             return host_->model();
         }
 
+        //- The body's name (empty: the one spheroid of the case)
+        const word& name() const
+        {
+            return props_.body();
+        }
+
+        //- DPD sub-steps per fluid step
+        label nSubSteps() const
+        {
+            return nSub_;
+        }
+
+        //- The fluid's density [kg/m3]
+        scalar fluidDensity() const
+        {
+            return rho_;
+        }
+
+        //- Shell vertex positions [m]
+        tmp<pointField> shellPoints() const;
+
+        //- The shell's triangles
+        const std::vector<dpd::Triangle>& shellTriangles() const
+        {
+            return host_->model().triangles();
+        }
+
         //- Advance the spheroid over the fluid step and add its force to
-        //  the kinematic body force fB [m/s2]; U is u^n
+        //  the kinematic body force fB [m/s2]; U is u^n. The same as
+        //  beginStep(U), nSubSteps() x subStep(), endSubSteps(),
+        //  spreadForce(fB), with a failure written and stopped (failStep)
         void correct(const volVectorField& U, volVectorField& fB);
+
+        //- The fluid step's start: u^n at the vertices, the state kept
+        void beginStep(const volVectorField& U);
+
+        //- One DPD sub-step (throws dpd::InstabilityError)
+        void subStep();
+
+        //- After the sub-steps: the coupling's end of step
+        void endSubSteps();
+
+        //- The impulse the particles received, back to the fluid
+        void spreadForce(volVectorField& fB);
+
+        //- Back to the state kept by beginStep (a failed step)
+        void restoreStep();
+
+        //- The shell vertex positions [m] into x (3 x numShell)
+        void shellPositionsSI(dpd::Points& x) const;
+
+        //- The contact force of the other bodies on the shell vertices
+        //  [N] (3 x numShell), held over the next sub-step
+        void setContactForce(const dpd::Points& F);
+
+        //- Write state, coupling, outputs at the current time (collective)
+        void writeAll();
+
+        //- Add this processor's shell vertices to the cloud, with their
+        //  velocity [m/s], the force on the fluid [N] and their index
+        void addToCloud
+        (
+            passiveParticleCloud& cloud,
+            DynamicList<vector>& U,
+            DynamicList<vector>& f,
+            DynamicList<label>& vertex
+        ) const;
+
+        //- Write the fields of a cloud "spheroid" (body: each particle's
+        //  body index, or nullptr for the one spheroid)
+        static void writeCloudFields
+        (
+            const fvMesh& mesh,
+            const UList<vector>& U,
+            const UList<vector>& f,
+            const UList<label>& vertex,
+            const UList<label>* body
+        );
 
         //- Does the fluid take part of the drag implicitly (the
         //  coupling's implicitFluidDrag)?

@@ -31,13 +31,10 @@ License
 
 void Foam::immersedSpheroid::failStep(const dpd::InstabilityError& err)
 {
-    active_ = false;
     const word failedAt = runTime_.timeName();
 
     // The start of this fluid step: U, p, phi are still those of t^n
-    host_->restoreStep();
-    Fc_ = lastFc_;
-    Fext_ = lastFext_;
+    restoreStep();
     runTime_.setTime(runTime_.value() - deltaT_, runTime_.timeIndex() - 1);
     writeAll();
     runTime_.writeNow();
@@ -62,6 +59,25 @@ void Foam::immersedSpheroid::correct
     const volVectorField& U,
     volVectorField& fB
 )
+{
+    beginStep(U);
+    try
+    {
+        for (label k = 0; k < nSub_; ++k)
+        {
+            subStep();
+        }
+        endSubSteps();
+    }
+    catch (const dpd::InstabilityError& err)
+    {
+        failStep(err);
+    }
+    spreadForce(fB);
+}
+
+
+void Foam::immersedSpheroid::beginStep(const volVectorField& U)
 {
     if (mag(runTime_.deltaTValue() - deltaT_) > 1e-9*deltaT_)
     {
@@ -91,8 +107,8 @@ void Foam::immersedSpheroid::correct
         {
             FatalErrorInFunction
                 << "At t = " << runTime_.timeName() << " s a shell vertex"
-                << " moves at " << vMax << " m/s: Courant number max|v|"
-                << " deltaT/h = " << co << " > 1 (h = " << hMin
+                << bodyWords().c_str() << " moves at " << vMax << " m/s: Courant"
+                << " number max|v| deltaT/h = " << co << " > 1 (h = " << hMin
                 << " m, deltaT = " << deltaT_ << " s). Reduce deltaT, or check"
                 << " the spheroid's 'velocity' and the flow's boundary"
                 << " conditions"
@@ -118,38 +134,69 @@ void Foam::immersedSpheroid::correct
     }
     times_.interpolation += times_.lap();
 
-    // 2. The DPD sub-steps, u held
+    // 2. The DPD sub-steps, u held: subStep() nSub times, endSubSteps()
     host_->saveStep();
     lastFc_ = Fc_;
     lastFext_ = Fext_;
-
-    const scalar dt = params_.timeStep;
     J_.setZero();
+    Jext_.setZero();
     coupling_->beginStep(host_->model(), u_, Fc_, J_);
-    dpd::Points FcOld(3, nv);
-    dpd::Vec3 Jext(dpd::Vec3::Zero());
+    active_ = true;
+}
 
-    try
-    {
-        active_ = true;
-        for (label k = 0; k < nSub_; ++k)
-        {
-            FcOld = Fc_;
-            const dpd::Vec3 FextOld = Fext_;
-            host_->model().step();
-            J_ += (0.5*dt)*(FcOld + Fc_);
-            Jext += (0.5*dt)*(FextOld + Fext_);
-        }
-        active_ = false;
-        coupling_->endStep(host_->model(), u_, J_);
-    }
-    catch (const dpd::InstabilityError& err)
-    {
-        failStep(err);
-    }
+
+void Foam::immersedSpheroid::subStep()
+{
+    // (timed here: in a set the bodies' sub-steps interleave)
+    const scalar t0 = couplingPhaseTimes::cpuSeconds();
+    const scalar dt = params_.timeStep;
+    FcOld_ = Fc_;
+    const dpd::Vec3 FextOld = Fext_;
+    host_->model().step();
+    J_ += (0.5*dt)*(FcOld_ + Fc_);
+    Jext_ += (0.5*dt)*(FextOld + Fext_);
+    times_.dpdSubSteps += couplingPhaseTimes::cpuSeconds() - t0;
+}
+
+
+void Foam::immersedSpheroid::shellPositionsSI(dpd::Points& x) const
+{
+    const label nv = host_->model().numShell();
+    x = params_.units.length()*host_->model().positions().leftCols(nv);
+}
+
+
+void Foam::immersedSpheroid::setContactForce(const dpd::Points& F)
+{
+    contact_ = F/params_.units.force();
+}
+
+
+void Foam::immersedSpheroid::restoreStep()
+{
+    active_ = false;
+    host_->restoreStep();
+    Fc_ = lastFc_;
+    Fext_ = lastFext_;
+}
+
+
+void Foam::immersedSpheroid::endSubSteps()
+{
+    active_ = false;
+    times_.lap();           // (the sub-steps are timed by subStep)
+    coupling_->endStep(host_->model(), u_, J_);
     times_.dpdSubSteps += times_.lap();
+}
+
+
+void Foam::immersedSpheroid::spreadForce(volVectorField& fB)
+{
+    times_.lap();           // (a set's other bodies since endSubSteps)
 
     // 3. The reaction to the fluid: -J/deltaT [N], as f/rho
+    const dpd::UnitScaling& units = params_.units;
+    const label nv = host_->model().numShell();
     const scalar impulseUnit = units.force()*units.time();
     vectorField Fk(nv);
     forAll(Fk, i)
@@ -162,12 +209,11 @@ void Foam::immersedSpheroid::correct
 
     if (files_->active())
     {
-        const scalar unit = units.force()*units.time();
         files_->momentumRow
         (
             momentum(),
             -deltaT_*sum(FfluidSI_),
-            unit*vector(Jext.x(), Jext.y(), Jext.z())
+            impulseUnit*vector(Jext_.x(), Jext_.y(), Jext_.z())
         );
     }
     ++times_.nSteps;
@@ -255,7 +301,8 @@ void Foam::immersedSpheroid::report(const volVectorField& U) const
     const vector Pf = rho_*gSum(U.primitiveField()*mesh_.V().field());
     const vector Pp = momentum();
     const vector Ff = sum(FfluidSI_);
-    Info<< "Spheroid: momentum fluid " << Pf << " particles " << Pp
+    Info<< "Spheroid" << bodyWords().c_str() << ": momentum fluid " << Pf
+        << " particles " << Pp
         << " total " << Pf + Pp << " [kg m/s]; force on the fluid "
         << Ff << " N" << endl;
     files_->balanceRow(Pf, Pp, Ff);
@@ -290,7 +337,7 @@ void Foam::immersedSpheroid::summary(const scalar cpuPU) const
     times_.summary
     (
         cpuPU, host_->model(), nSub_,
-        immersedSpheroidFiles::path(runTime_, "profile.dat")
+        immersedSpheroidFiles::path(runTime_, "profile.dat", props_.body())
     );
 }
 

@@ -98,11 +98,14 @@ void Foam::immersedSpheroid::startCoupling()
 {
     const label nv = host_->model().numShell();
     const word startName = runTime_.timeName();
-    if (!spheroidState::found(runTime_, startName))
+    if (!spheroidState::found(runTime_, startName, props_.body()))
     {
         host_->setReference();
         writeAll();
-        spheroidState::markComplete(runTime_);
+        if (!inSet_)
+        {
+            spheroidState::markComplete(runTime_);
+        }
         return;
     }
 
@@ -111,7 +114,8 @@ void Foam::immersedSpheroid::startCoupling()
     (
         IOobject
         (
-            "coupling", startName, spheroidState::dirName, runTime_,
+            "coupling", startName, spheroidState::bodyDir(props_.body()),
+            runTime_,
             IOobject::MUST_READ, IOobject::NO_WRITE, false
         )
     );
@@ -152,6 +156,10 @@ void Foam::immersedSpheroid::attachCouplingForce()
                     (
                         std::chrono::steady_clock::now() - t0
                     ).count();
+            }
+            if (contact_.cols())
+            {
+                f.leftCols(nv) += contact_;
             }
             Fext_ = dpd::Vec3(f.leftCols(nv).rowwise().sum()) - before;
             coupling_->force(x, v, host_->model().stepCount(), u_, f, Fc_);

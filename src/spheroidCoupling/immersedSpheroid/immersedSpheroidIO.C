@@ -44,7 +44,8 @@ void Foam::immersedSpheroid::writeCoupling(const dpd::Points& Fc) const
     (
         IOobject
         (
-            "coupling", runTime_.timeName(), spheroidState::dirName, runTime_,
+            "coupling", runTime_.timeName(),
+            spheroidState::bodyDir(props_.body()), runTime_,
             IOobject::NO_READ, IOobject::NO_WRITE, false
         )
     );
@@ -65,14 +66,27 @@ void Foam::immersedSpheroid::writeCoupling(const dpd::Points& Fc) const
 
 void Foam::immersedSpheroid::writeCloud() const
 {
+    passiveParticleCloud cloud(mesh_, "spheroid", IDLList<passiveParticle>());
+    DynamicList<vector> Uv, Fv;
+    DynamicList<label> id;
+    addToCloud(cloud, Uv, Fv, id);
+    cloud.write();
+    writeCloudFields(mesh_, Uv, Fv, id, nullptr);
+}
+
+
+void Foam::immersedSpheroid::addToCloud
+(
+    passiveParticleCloud& cloud,
+    DynamicList<vector>& Uv,
+    DynamicList<vector>& Fv,
+    DynamicList<label>& id
+) const
+{
     // Each processor holds the vertices in its own cells
     const pointField X(shellPoints());
     const scalar vUnit = params_.units.velocityToSI(1);
     const dpd::Points& v = host_->model().velocities();
-
-    passiveParticleCloud cloud(mesh_, "spheroid", IDLList<passiveParticle>());
-    DynamicList<vector> Uv, Fv;
-    DynamicList<label> id;
     forAll(X, i)
     {
         const label celli = mesh_.findCell(X[i]);
@@ -84,19 +98,33 @@ void Foam::immersedSpheroid::writeCloud() const
             id.append(i);
         }
     }
-    cloud.write();
+}
 
+
+void Foam::immersedSpheroid::writeCloudFields
+(
+    const fvMesh& mesh,
+    const UList<vector>& U,
+    const UList<vector>& f,
+    const UList<label>& vertex,
+    const UList<label>* body
+)
+{
     const auto io = [&](const word& name)
     {
         return IOobject
         (
-            name, runTime_.timeName(), cloud::prefix/"spheroid", mesh_,
+            name, mesh.time().timeName(), cloud::prefix/"spheroid", mesh,
             IOobject::NO_READ, IOobject::NO_WRITE, false
         );
     };
-    IOField<vector>(io("U"), Uv).write();
-    IOField<vector>(io("f"), Fv).write();
-    IOField<label>(io("vertex"), id).write();
+    IOField<vector>(io("U"), U).write();
+    IOField<vector>(io("f"), f).write();
+    IOField<label>(io("vertex"), vertex).write();
+    if (body)
+    {
+        IOField<label>(io("body"), *body).write();
+    }
 }
 
 
@@ -118,7 +146,10 @@ void Foam::immersedSpheroid::writeAll()
     host_->writeState(deltaT_/nSub_);
     writeCoupling(Fc_);
     host_->writeOutputs(fluxes);
-    writeCloud();
+    if (!inSet_)
+    {
+        writeCloud();       // (a set writes one cloud of all its bodies)
+    }
 }
 
 
@@ -149,7 +180,11 @@ void Foam::immersedSpheroid::write()
     writeAll();
 
     // After runTime.write() (the solver's order): the time's last file
-    spheroidState::markComplete(runTime_);
+    // (a set marks it once all its bodies wrote)
+    if (!inSet_)
+    {
+        spheroidState::markComplete(runTime_);
+    }
 }
 
 

@@ -50,6 +50,16 @@ Foam::autoPtr<Foam::immersedSpheroid> Foam::immersedSpheroid::New
     const fvMesh& mesh
 )
 {
+    if (!found(runTime))
+    {
+        return nullptr;
+    }
+    return autoPtr<immersedSpheroid>(new immersedSpheroid(runTime, mesh));
+}
+
+
+bool Foam::immersedSpheroid::found(const Time& runTime)
+{
     // (the case's constant/, also for processor directories)
     IOobject io
     (
@@ -75,9 +85,9 @@ Foam::autoPtr<Foam::immersedSpheroid> Foam::immersedSpheroid::New
                 << exit(FatalError);
         }
         Info<< "No constant/spheroidProperties: no spheroid" << nl << endl;
-        return nullptr;
+        return false;
     }
-    return autoPtr<immersedSpheroid>(new immersedSpheroid(runTime, mesh));
+    return true;
 }
 
 

@@ -37,7 +37,7 @@ std::unique_ptr<Foam::OFstream> Foam::immersedSpheroidFiles::open
     const string& header
 ) const
 {
-    std::unique_ptr<OFstream> os(new OFstream(path(runTime_, name)));
+    std::unique_ptr<OFstream> os(new OFstream(path(runTime_, name, body_)));
     os->precision(17);
     *os << header.c_str();
     return os;
@@ -49,10 +49,12 @@ std::unique_ptr<Foam::OFstream> Foam::immersedSpheroidFiles::open
 Foam::immersedSpheroidFiles::immersedSpheroidFiles
 (
     const Time& runTime,
-    const bool withWall
+    const bool withWall,
+    const word& body
 )
 :
-    runTime_(runTime)
+    runTime_(runTime),
+    body_(body)
 {
     if (!Pstream::master())
     {
@@ -100,10 +102,11 @@ Foam::immersedSpheroidFiles::immersedSpheroidFiles
 Foam::fileName Foam::immersedSpheroidFiles::path
 (
     const Time& runTime,
-    const word& name
+    const word& name,
+    const word& body
 )
 {
-    return spheroidDataWriter::outputDir(runTime)/name;
+    return spheroidDataWriter::outputDir(runTime, body)/name;
 }
 
 
@@ -189,7 +192,7 @@ void Foam::immersedSpheroidFiles::writeSetup
     {
         return;
     }
-    OFstream os(path(runTime_, "setup.dat"));
+    OFstream os(path(runTime_, "setup.dat", body_));
     os.precision(17);
     os  << "# setup.dat: derived set-up values of the coupled run, SI"
         << nl << "# name value unit" << nl

@@ -72,6 +72,9 @@ class immersedSpheroidFiles
         //- The case's time
         const Time& runTime_;
 
+        //- The body's name in a set (empty: the one spheroid)
+        const word body_;
+
         //- The open files (master only; wall.dat with a wall contact)
         std::unique_ptr<OFstream> momentum_, balance_, wall_;
 
@@ -88,7 +91,12 @@ public:
     // Constructors
 
         //- Open the files (master); wall.dat if withWall
-        immersedSpheroidFiles(const Time& runTime, const bool withWall);
+        immersedSpheroidFiles
+        (
+            const Time& runTime,
+            const bool withWall,
+            const word& body = word::null
+        );
 
         //- No copy construct
         immersedSpheroidFiles(const immersedSpheroidFiles&) = delete;
@@ -100,7 +108,12 @@ public:
     // Static Member Functions
 
         //- postProcessing/spheroid/<start time>/name
-        static fileName path(const Time& runTime, const word& name);
+        static fileName path
+        (
+            const Time& runTime,
+            const word& name,
+            const word& body = word::null
+        );
 
 
     // Member Functions

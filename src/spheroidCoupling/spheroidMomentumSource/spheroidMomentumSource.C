@@ -65,14 +65,23 @@ Foam::spheroidMomentumSource::spheroidMomentumSource
     const dictionary& transportProperties
 )
 :
-    spheroid_(immersedSpheroid::New(runTime, mesh))
+    spheroid_(immersedSpheroidSet::New(runTime, mesh))
 {
     if (!spheroid_)
     {
         return;     // spheroidMixture then stops: it finds no indicator
     }
 
-    if (spheroid_->implicitDrag())
+    const immersedSpheroid& first = (*spheroid_)[0];
+    if (spheroid_->size() > 1)
+    {
+        work_.reset
+        (
+            newSpheroidField(mesh, "spheroidWork", dimless, IOobject::NO_WRITE)
+        );
+    }
+
+    if (first.implicitDrag())
     {
         dragCoeff_.reset
         (
@@ -82,7 +91,7 @@ Foam::spheroidMomentumSource::spheroidMomentumSource
             << " equation" << nl << endl;
     }
 
-    if (spheroid_->wallFilmOnFluid())
+    if (first.wallFilmOnFluid())
     {
         wallFilmCoeff_.reset
         (
@@ -143,20 +152,77 @@ void Foam::spheroidMomentumSource::correct
         return;
     }
     spheroid_->correct(U, fB);
+    const immersedSpheroidSet& bodies = spheroid_();
+    const bool many = bodies.size() > 1;
+
+    // Each body's share of a field: summed over the bodies (the one
+    // spheroid fills the field itself)
+    const auto sum = [&](volScalarField& total, const auto& fill)
+    {
+        fill(bodies[0], total);
+        if (!many)
+        {
+            return;
+        }
+        volScalarField& w = work_.ref();
+        w.dimensions().reset(total.dimensions());
+        for (label i = 1; i < bodies.size(); ++i)
+        {
+            fill(bodies[i], w);
+            total.primitiveFieldRef() += w.primitiveField();
+        }
+        total.correctBoundaryConditions();
+    };
+
     if (dragCoeff_)
     {
-        spheroid_->dragCoefficient(dragCoeff_.ref());
+        sum
+        (
+            dragCoeff_.ref(),
+            [](const immersedSpheroid& b, volScalarField& f)
+            {
+                b.dragCoefficient(f);
+            }
+        );
     }
     if (wallFilmCoeff_)
     {
-        spheroid_->wallFilmCoefficient
+        volVectorField& S = wallFilmSource_.ref();
+        vectorField Ssum(many ? S.size() : 0, Zero);
+        sum
         (
-            U, wallFilmCoeff_.ref(), wallFilmSource_.ref()
+            wallFilmCoeff_.ref(),
+            [&](const immersedSpheroid& b, volScalarField& f)
+            {
+                b.wallFilmCoefficient(U, f, S);
+                if (many)
+                {
+                    Ssum += S.primitiveField();
+                }
+            }
         );
+        if (many)
+        {
+            S.primitiveFieldRef() = Ssum;
+            S.correctBoundaryConditions();
+        }
     }
     if (indicator_)
     {
-        spheroid_->indicator(indicator_.ref());
+        volScalarField& I = indicator_.ref();
+        sum
+        (
+            I,
+            [](const immersedSpheroid& b, volScalarField& f)
+            {
+                b.indicator(f);
+            }
+        );
+        if (many)
+        {
+            I.primitiveFieldRef() = min(I.primitiveField(), scalar(1));
+            I.correctBoundaryConditions();
+        }
     }
 }
 

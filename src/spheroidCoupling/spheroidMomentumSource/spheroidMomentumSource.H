@@ -28,14 +28,15 @@ Class
     Foam::spheroidMomentumSource
 
 Description
-    The immersed spheroid's terms of the momentum equation, as one object
+    The immersed spheroids' terms of the momentum equation, as one object
     the way an fvOption adds its Su + fvm::Sp: the spread coupling force in
     the body force fB, the implicit part of a fluid-side drag
     beta (U - U^n), the wall film's sink beta_w U - S_w and, with
     transportModel spheroidMixture in constant/transportProperties, the
     spheroid's interior indicator I (the field spheroidIndicator) from
     which that viscosity model computes nu = nu_o (1 + (lambda - 1) I).
-    Without constant/spheroidProperties it holds nothing and adds nothing.
+    Several bodies (immersedSpheroidSet) add their terms up. Without
+    constant/spheroidProperties it holds nothing and adds nothing.
 
 Usage
     \verbatim
@@ -53,7 +54,7 @@ SourceFiles
 #ifndef spheroidMomentumSource_H
 #define spheroidMomentumSource_H
 
-#include "immersedSpheroid.H"
+#include "immersedSpheroidSet.H"
 #include "fvMatrices.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -69,8 +70,11 @@ class spheroidMomentumSource
 {
     // Private Data
 
-        //- The spheroid (null without constant/spheroidProperties)
-        autoPtr<immersedSpheroid> spheroid_;
+        //- The spheroids (null without constant/spheroidProperties)
+        autoPtr<immersedSpheroidSet> spheroid_;
+
+        //- A body's share of a field, summed over the bodies
+        autoPtr<volScalarField> work_;
 
         //- Implicit drag coefficient beta [1/s] (implicitFluidDrag)
         autoPtr<volScalarField> dragCoeff_;

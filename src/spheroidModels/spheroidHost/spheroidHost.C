@@ -75,7 +75,12 @@ Foam::spheroidHost::spheroidHost
     Info<< "Load: " << load_->description().c_str() << nl;
 
     // After the input checks above: a bad entry is reported first
-    restart_ = spheroidState::continues(runTime_, restartFiles);
+    restart_ =
+        spheroidState::continues
+        (
+            runTime_, restartFiles,
+            props_.body().empty() ? wordList() : wordList({props_.body()})
+        );
 }
 
 
@@ -87,13 +92,16 @@ void Foam::spheroidHost::createWriters
     const List<string>& extraColumns
 )
 {
-    vtk_.reset(new spheroidVtkWriter(runTime_, reference_, restart_));
+    vtk_.reset
+    (
+        new spheroidVtkWriter(runTime_, reference_, restart_, props_.body())
+    );
     data_.reset
     (
         new spheroidDataWriter
         (
             runTime_, props_.camera(), props_.numPoints(), *load_, title,
-            extraColumns
+            extraColumns, props_.body()
         )
     );
 }
@@ -104,7 +112,7 @@ void Foam::spheroidHost::continueRun(const scalar dt)
     continueFromState
     (
         runTime_, props_.dict(), props_.options().seed, params_.prestress,
-        dt, *model_, data_.get()
+        dt, *model_, data_.get(), props_.body()
     );
 }
 
@@ -126,7 +134,7 @@ Foam::spheroidState Foam::spheroidHost::currentState(const scalar dt) const
 
 void Foam::spheroidHost::writeState(const scalar dt) const
 {
-    currentState(dt).write(runTime_, params_.units);
+    currentState(dt).write(runTime_, params_.units, props_.body());
 }
 
 

@@ -265,15 +265,21 @@ Foam::spheroidProperties::spheroidProperties
     const wordList& extraEntries
 )
 :
+    runTime_(runTime),
+    body_(),
     dict_
     (
-        IOobject
+        IOdictionary
         (
-            "spheroidProperties",
-            runTime.constant(),
-            runTime,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE
+            IOobject
+            (
+                "spheroidProperties",
+                runTime.constant(),
+                runTime,
+                IOobject::MUST_READ,
+                IOobject::NO_WRITE,
+                false
+            )
         )
     ),
     params_(),
@@ -284,6 +290,37 @@ Foam::spheroidProperties::spheroidProperties
     numPoints_(10),
     outputInterval_(-1),
     shell_()
+{
+    read(extraEntries);
+}
+
+
+Foam::spheroidProperties::spheroidProperties
+(
+    const Time& runTime,
+    const dictionary& dict,
+    const word& body,
+    const wordList& extraEntries
+)
+:
+    runTime_(runTime),
+    body_(body),
+    dict_(dict),
+    params_(),
+    options_(),
+    volumeConstraintOff_(false),
+    penaltyStrengthSI_(-1),
+    camera_(),
+    numPoints_(10),
+    outputInterval_(-1),
+    shell_()
+{
+    read(extraEntries);
+}
+
+
+
+void Foam::spheroidProperties::read(const wordList& extraEntries)
 {
     wordList allowed
     ({

@@ -170,8 +170,16 @@ class spheroidProperties
 {
     // Private Data
 
-        //- The dictionary constant/spheroidProperties
-        IOdictionary dict_;
+        //- The case's time (paths)
+        const Time& runTime_;
+
+        //- The body's name: empty for the one spheroid of
+        //  constant/spheroidProperties, else the name in its list of bodies
+        word body_;
+
+        //- The dictionary: constant/spheroidProperties, or a body's
+        //  entries (spheroidBodyDictionaries)
+        dictionary dict_;
 
         //- Physical inputs (SI) and model-unit choices; no time step
         dpd::SpheroidParameters params_;
@@ -215,6 +223,9 @@ class spheroidProperties
         //- Read or build the reference shell (sub-dictionary shape)
         void readShape();
 
+        //- Check the entries and read them all
+        void read(const wordList& extraEntries);
+
 
 public:
 
@@ -229,6 +240,16 @@ public:
             const wordList& extraEntries = wordList()
         );
 
+        //- A named body of a set: its dictionary dict (named for the
+        //  messages), as the one spheroid's
+        spheroidProperties
+        (
+            const Time& runTime,
+            const dictionary& dict,
+            const word& body,
+            const wordList& extraEntries
+        );
+
         //- No copy construct
         spheroidProperties(const spheroidProperties&) = delete;
 
@@ -239,9 +260,15 @@ public:
     // Member Functions
 
         //- The dictionary
-        const IOdictionary& dict() const
+        const dictionary& dict() const
         {
             return dict_;
+        }
+
+        //- The body's name (empty: the one spheroid of the case)
+        const word& body() const
+        {
+            return body_;
         }
 
         //- The sub-dictionary load

@@ -102,7 +102,7 @@ void Foam::spheroidProperties::readShape()
         file.expand();
         if (!file.isAbsolute())
         {
-            file = dict_.time().path()/file;
+            file = runTime_.path()/file;
         }
         const scalar scale = getPositive(d, "scale", "m per file unit");
         try

@@ -69,14 +69,16 @@ Foam::spheroidState Foam::continueFromState
     const scalar prestress,
     const scalar dt,
     dpd::SpheroidModel& model,
-    spheroidDataWriter* data
+    spheroidDataWriter* data,
+    const word& body
 )
 {
     const word startName = runTime.timeName();
-    const fileName stateDir = runTime.path()/startName/spheroidState::dirName;
+    const fileName stateDir =
+        runTime.path()/startName/spheroidState::bodyDir(body);
 
     spheroidState s;
-    s.read(runTime, startName);
+    s.read(runTime, startName, body);
     if (s.seed != seed)
     {
         FatalIOErrorInFunction(dict)

@@ -66,7 +66,8 @@ spheroidState captureState
 
 //- Continue model (and data's reference outline, if data) from the state
 //  in the start time of runTime; dict is the case's spheroid dictionary
-//  (its seed and prestress), dt the DPD step of this run [s]
+//  (its seed and prestress), dt the DPD step of this run [s], body the
+//  body's name in a set (spheroidState::bodyDir)
 spheroidState continueFromState
 (
     const Time& runTime,
@@ -75,7 +76,8 @@ spheroidState continueFromState
     const scalar prestress,
     const scalar dt,
     dpd::SpheroidModel& model,
-    spheroidDataWriter* data
+    spheroidDataWriter* data,
+    const word& body = word::null
 );
 
 //- Before a write: FatalError if the core has leaked out of the shell or a

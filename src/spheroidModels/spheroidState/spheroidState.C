@@ -51,14 +51,15 @@ IOobject stateIO
     const Time& runTime,
     const word& name,
     const word& timeName,
-    const IOobject::readOption r
+    const IOobject::readOption r,
+    const word& body
 )
 {
     return IOobject
     (
         name,
         timeName,
-        spheroidState::dirName,
+        spheroidState::bodyDir(body),
         runTime,
         r,
         IOobject::NO_WRITE,
@@ -72,12 +73,13 @@ void writePoints
     const Time& runTime,
     const word& name,
     const dpd::Points& p,
-    const string& note
+    const string& note,
+    const word& body
 )
 {
     vectorIOField field
     (
-        stateIO(runTime, name, runTime.timeName(), IOobject::NO_READ),
+        stateIO(runTime, name, runTime.timeName(), IOobject::NO_READ, body),
         label(p.cols())
     );
     field.note() = note;
@@ -93,12 +95,13 @@ dpd::Points readPoints
 (
     const Time& runTime,
     const word& name,
-    const word& timeName
+    const word& timeName,
+    const word& body
 )
 {
     const vectorIOField field
     (
-        stateIO(runTime, name, timeName, IOobject::MUST_READ)
+        stateIO(runTime, name, timeName, IOobject::MUST_READ, body)
     );
     dpd::Points p(3, field.size());
     forAll(field, i)
@@ -115,10 +118,21 @@ dpd::Points readPoints
 
 // * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
 
-bool Foam::spheroidState::found(const Time& runTime, const word& timeName)
+Foam::fileName Foam::spheroidState::bodyDir(const word& body)
 {
-    const fileName dir(runTime.path()/timeName/dirName);
-    return isFile(dir/"state") && isFile(dir/markerName);
+    return body.empty() ? fileName(dirName) : fileName(dirName/body);
+}
+
+
+bool Foam::spheroidState::found
+(
+    const Time& runTime,
+    const word& timeName,
+    const word& body
+)
+{
+    const fileName dir(runTime.path()/timeName);
+    return isFile(dir/bodyDir(body)/"state") && isFile(dir/dirName/markerName);
 }
 
 
@@ -149,18 +163,28 @@ void Foam::spheroidState::markComplete(const Time& runTime)
 bool Foam::spheroidState::continues
 (
     const Time& runTime,
-    const wordList& extraFiles
+    const wordList& extraFiles,
+    const wordList& bodies
 )
 {
-    wordList files({"positions", "velocities", "forces", "state"});
-    files.append(extraFiles);
+    // Each body's files, then the marker (bodyDir/file)
+    wordList perBody({"positions", "velocities", "forces", "state"});
+    perBody.append(extraFiles);
+    List<fileName> files;
+    for (const word& b : (bodies.empty() ? wordList(1) : bodies))
+    {
+        for (const word& f : perBody)
+        {
+            files.append(b.empty() ? fileName(f) : fileName(b/f));
+        }
+    }
     files.append(markerName);
 
     // The files of a state missing in time directory t of this processor
     const auto missing = [&](const word& t)
     {
-        wordList m;
-        for (const word& f : files)
+        List<fileName> m;
+        for (const fileName& f : files)
         {
             if (!isFile(runTime.path()/t/dirName/f))
             {
@@ -171,7 +195,7 @@ bool Foam::spheroidState::continues
     };
 
     const word start = runTime.timeName();
-    const wordList here(missing(start));
+    const List<fileName> here(missing(start));
     if (returnReduce(here.empty(), andOp<bool>()))
     {
         return true;
@@ -213,7 +237,7 @@ bool Foam::spheroidState::continues
     }
 
     // Which processors lack what (gathered to the master for the message)
-    List<wordList> all(Pstream::nProcs());
+    List<List<fileName>> all(Pstream::nProcs());
     all[Pstream::myProcNo()] = here;
     Pstream::gatherList(all);
     OStringStream what;
@@ -227,9 +251,9 @@ bool Foam::spheroidState::continues
                 what<< "processor" << proci << ": ";
             }
             what<< runTime.path()/start/dirName << ": missing";
-            for (const word& f : all[proci])
+            for (const fileName& f : all[proci])
             {
-                what<< ' ' << f;
+                what<< ' ' << f.c_str();
             }
         }
     }
@@ -254,27 +278,28 @@ bool Foam::spheroidState::continues
 void Foam::spheroidState::write
 (
     const Time& runTime,
-    const dpd::UnitScaling& units
+    const dpd::UnitScaling& units,
+    const word& body
 ) const
 {
     // 17 significant digits round-trip a double; restored afterwards
     const unsigned int oldPrecision = IOstream::defaultPrecision();
     IOstream::defaultPrecision(max(oldPrecision, 17u));
 
-    mkDir(runTime.path()/runTime.timeName()/dirName);
+    mkDir(runTime.path()/runTime.timeName()/bodyDir(body));
 
     OStringStream unitNote;
     unitNote
         << "model units: length " << units.length() << " m, velocity "
         << units.velocityToSI(1) << " m/s, force " << units.force() << " N";
 
-    writePoints(runTime, "positions", x, "positions, " + unitNote.str());
-    writePoints(runTime, "velocities", v, "velocities, " + unitNote.str());
-    writePoints(runTime, "forces", f, "forces, " + unitNote.str());
+    writePoints(runTime, "positions", x, "positions, " + unitNote.str(), body);
+    writePoints(runTime, "velocities", v, "velocities, " + unitNote.str(), body);
+    writePoints(runTime, "forces", f, "forces, " + unitNote.str(), body);
 
     IOdictionary dict
     (
-        stateIO(runTime, "state", runTime.timeName(), IOobject::NO_READ)
+        stateIO(runTime, "state", runTime.timeName(), IOobject::NO_READ, body)
     );
     dict.note() = "state of the DPD spheroid (dpdSpheroidFoam)";
     dict.add("step", label(step));
@@ -297,11 +322,16 @@ void Foam::spheroidState::write
 }
 
 
-void Foam::spheroidState::read(const Time& runTime, const word& timeName)
+void Foam::spheroidState::read
+(
+    const Time& runTime,
+    const word& timeName,
+    const word& body
+)
 {
     const IOdictionary dict
     (
-        stateIO(runTime, "state", timeName, IOobject::MUST_READ)
+        stateIO(runTime, "state", timeName, IOobject::MUST_READ, body)
     );
 
     step = std::uint64_t(dict.get<label>("step"));
@@ -315,9 +345,9 @@ void Foam::spheroidState::read(const Time& runTime, const word& timeName)
     referenceChords = dict.get<scalarList>("referenceChords");
     referencePerimeter = dict.get<scalar>("referencePerimeter");
 
-    x = readPoints(runTime, "positions", timeName);
-    v = readPoints(runTime, "velocities", timeName);
-    f = readPoints(runTime, "forces", timeName);
+    x = readPoints(runTime, "positions", timeName, body);
+    v = readPoints(runTime, "velocities", timeName, body);
+    f = readPoints(runTime, "forces", timeName, body);
 
     const label n = numShell + numCore;
     if (x.cols() != n || v.cols() != n || f.cols() != n)

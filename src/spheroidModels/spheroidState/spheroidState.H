@@ -121,7 +121,8 @@ public:
 
     // Static Data
 
-        //- Sub-directory of a time directory that holds the state
+        //- Sub-directory of a time directory that holds the state (and
+        //  the marker of a complete write)
         static const word dirName;
 
         //- Name of the marker of a complete write
@@ -130,8 +131,18 @@ public:
 
     // Static Member Functions
 
-        //- Is there a complete state in the time directory timeName?
-        static bool found(const Time& runTime, const word& timeName);
+        //- Where a body's files are in a time directory: spheroid/, or
+        //  spheroid/\<body\>/ for a named body of a set
+        static fileName bodyDir(const word& body);
+
+        //- Is there a complete state of the body in the time directory
+        //  timeName?
+        static bool found
+        (
+            const Time& runTime,
+            const word& timeName,
+            const word& body = word::null
+        );
 
         //- Mark the current time of runTime complete on this processor:
         //  call after the fluid fields and the spheroid's files are written
@@ -147,21 +158,34 @@ public:
         //  spheroid's history (a write cut short, a file deleted): it names
         //  what is missing and the last complete time, and nothing is
         //  written. Collective: every processor calls it and they agree.
+        //- bodies: the named bodies of a set, each with its own files (none:
+        //  the one spheroid)
         static bool continues
         (
             const Time& runTime,
-            const wordList& extraFiles = wordList()
+            const wordList& extraFiles = wordList(),
+            const wordList& bodies = wordList()
         );
 
 
     // Member Functions
 
-        //- Write to \<timeName\>/spheroid/ (timeName must be the current
-        //  time of runTime: regIOobject writes there)
-        void write(const Time& runTime, const dpd::UnitScaling& units) const;
+        //- Write to \<timeName\>/bodyDir(body)/ (timeName must be the
+        //  current time of runTime: regIOobject writes there)
+        void write
+        (
+            const Time& runTime,
+            const dpd::UnitScaling& units,
+            const word& body = word::null
+        ) const;
 
-        //- Read from \<timeName\>/spheroid/
-        void read(const Time& runTime, const word& timeName);
+        //- Read from \<timeName\>/bodyDir(body)/
+        void read
+        (
+            const Time& runTime,
+            const word& timeName,
+            const word& body = word::null
+        );
 
         //- FatalIOError on dict (spheroidProperties) unless its prestress
         //  alpha is the one of this state, read from stateDir

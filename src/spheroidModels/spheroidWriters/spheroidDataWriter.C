@@ -192,10 +192,15 @@ void Foam::spheroidDataWriter::writeShape
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::fileName Foam::spheroidDataWriter::outputDir(const Time& runTime)
+Foam::fileName Foam::spheroidDataWriter::outputDir
+(
+    const Time& runTime,
+    const word& body
+)
 {
+    const fileName top(runTime.globalPath()/"postProcessing"/"spheroid");
     return
-        runTime.globalPath()/"postProcessing"/"spheroid"
+        (body.empty() ? top : top/body)
        /runTime.timeName(runTime.startTime().value());
 }
 
@@ -207,10 +212,11 @@ Foam::spheroidDataWriter::spheroidDataWriter
     const label numPoints,
     const spheroidLoad& load,
     const string& title,
-    const List<string>& extraColumns
+    const List<string>& extraColumns,
+    const word& body
 )
 :
-    dir_(outputDir(runTime)),
+    dir_(outputDir(runTime, body)),
     camera_(camera),
     tracker_([numPoints]{ dpd::OutlineStrainOptions o; o.numPoints = numPoints; return o; }()),
     extraColumns_(extraColumns),

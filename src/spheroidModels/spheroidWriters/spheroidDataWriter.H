@@ -136,15 +136,21 @@ public:
             const label numPoints,
             const spheroidLoad& load,
             const string& title,
-            const List<string>& extraColumns = List<string>()
+            const List<string>& extraColumns = List<string>(),
+            const word& body = word::null
         );
 
 
     // Static Member Functions
 
         //- postProcessing/spheroid/<start time>: the directory of a
-        //  spheroid's outputs (spheroid.dat and its hosts' files)
-        static fileName outputDir(const Time& runTime);
+        //  spheroid's outputs (spheroid.dat and its hosts' files); of a
+        //  named body of a set, postProcessing/spheroid/<body>/<start time>
+        static fileName outputDir
+        (
+            const Time& runTime,
+            const word& body = word::null
+        );
 
 
     // Member Functions

@@ -93,10 +93,11 @@ Foam::spheroidVtkWriter::spheroidVtkWriter
 (
     const Time& runTime,
     const dpd::TriMesh& reference,
-    const bool restart
+    const bool restart,
+    const word& body
 )
 :
-    dir_(runTime.globalPath()/"VTK"),
+    dir_(body.empty() ? runTime.globalPath()/"VTK" : runTime.globalPath()/"VTK"/body),
     faces_(reference.tri.size()),
     reference_(reference.x),
     referenceArea_(triangleAreas(reference.x, reference.tri)),

@@ -95,12 +95,14 @@ public:
     // Constructors
 
         //- Construct for the reference shell (model units); on a restart
-        //  (startTime > 0) read the existing series up to the start time
+        //  (startTime > 0) read the existing series up to the start time.
+        //  A named body of a set writes to VTK/\<body\>/
         spheroidVtkWriter
         (
             const Time& runTime,
             const dpd::TriMesh& reference,
-            const bool restart
+            const bool restart,
+            const word& body = word::null
         );
 
 
