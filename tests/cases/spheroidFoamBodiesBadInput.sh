@@ -3,7 +3,9 @@
 # run before the first step with a FatalIOError naming the body and the
 # entry: a name twice, bodies that overlap at the start, a body outside the
 # mesh, an unknown material, bodies not a list, a body that is not a
-# dictionary, a misspelt entry in a body, a bad bodyContact. About 30 s.
+# dictionary, a misspelt entry in a body, a bad bodyContact, a cluster of
+# an unknown type, without a cell diameter or of too many cells, an
+# adhesion cut off below its gap. About 40 s.
 . "$(dirname "$0")/caseTestFunctions"
 sp=constant/spheroidProperties
 
@@ -60,3 +62,11 @@ expectFail contactRange "( $a $b )" "bodyContact { range -1e-6; strength 1e-9; }
     "Entry 'range' = -1e-06" "expected a value in (0, 0.001"
 expectFail contactEntry "( $a $b )" "bodyContact { range 1e-6; strenght 1e-9; }" \
     "strenght"
+expectFail clusterType "( $a b { type swarm; centre (90e-6 60e-6 60e-6); } )" "" \
+    "Entry 'type' = swarm of body 'b'" "the only type is cluster"
+expectFail clusterDiameter "( c { type cluster; cells 2; centre (60e-6 60e-6 60e-6); } )" "" \
+    "spheroidProperties/bodies/c" "Entry 'cellDiameter' not found"
+expectFail clusterCells "( c { type cluster; cells 200; cellDiameter 20e-6; centre (60e-6 60e-6 60e-6); } )" "" \
+    "Entry 'cells' = 200 of cluster 'c'" "expected 1 to 100"
+expectFail adhesionCutoff "( $a $b )" "bodyAdhesion { energyPerArea 1e-5; gap 1e-6; width 1e-6; cutoff 5e-7; }" \
+    "Entry 'cutoff' = 5e-07" "expected a value in (1e-06, 0.001"

@@ -196,17 +196,7 @@ Foam::immersedSpheroidSet::immersedSpheroidSet
         spheroidState::markComplete(runTime_);
     }
 
-    if (top.found("bodyContact", keyType::LITERAL))
-    {
-        using namespace spheroidFoam;
-        const dictionary& cd = top.subDict("bodyContact");
-        checkEntries(cd, {"range", "strength"});
-        const scalar r = getInRange(cd, "range", 0, 1e-3, true, false, "m");
-        const scalar F0 = getInRange(cd, "strength", 0, 1, true, false, "N");
-        contact_.reset(new dpd::ShellContact(r, F0));
-        Info<< "Contact between the bodies' shells: range " << r
-            << " m, strength " << F0 << " N" << nl << endl;
-    }
+    readInteractions(top);
     x_.setSize(bodies_.size());
     F_.setSize(bodies_.size());
     forAll(bodies_, i)
@@ -215,6 +205,52 @@ Foam::immersedSpheroidSet::immersedSpheroidSet
         F_[i].setZero(3, x_[i].cols());
         surfaces_.push_back({&x_[i], &bodies_[i].shellTriangles()});
         forcePointers_.push_back(&F_[i]);
+
+        // The vertex area of the shell as it starts
+        scalar A = 0;
+        for (const dpd::Triangle& t : bodies_[i].shellTriangles())
+        {
+            A += 0.5*(x_[i].col(t[1]) - x_[i].col(t[0]))
+               .cross(x_[i].col(t[2]) - x_[i].col(t[0])).norm();
+        }
+        vertexArea_.push_back(A/x_[i].cols());
+    }
+}
+
+
+void Foam::immersedSpheroidSet::readInteractions(const dictionary& top)
+{
+    using namespace spheroidFoam;
+    if (top.found("bodyContact", keyType::LITERAL))
+    {
+        const dictionary& cd = top.subDict("bodyContact");
+        checkEntries(cd, {"range", "strength"});
+        const scalar r = getInRange(cd, "range", 0, 1e-3, true, false, "m");
+        const scalar F0 = getInRange(cd, "strength", 0, 1, true, false, "N");
+        contact_.reset(new dpd::ShellContact(r, F0));
+        Info<< "Contact between the bodies' shells: range " << r
+            << " m, strength " << F0 << " N" << nl << endl;
+    }
+    if (top.found("bodyAdhesion", keyType::LITERAL))
+    {
+        const dictionary& ad = top.subDict("bodyAdhesion");
+        checkEntries(ad, {"energyPerArea", "gap", "width", "cutoff"});
+        dpd::AdhesionParameters p;
+        p.energyPerArea = getInRange(ad, "energyPerArea", 0, 1, true, false, "J/m^2");
+        p.gap = getInRange(ad, "gap", 0, 1e-3, false, false, "m");
+        p.width = getInRange(ad, "width", 0, 1e-3, true, false, "m");
+        p.cutoff = getInRange(ad, "cutoff", p.gap, 1e-3, true, false, "m");
+        try
+        {
+            adhesion_.reset(new dpd::ShellAdhesion(p));
+        }
+        catch (const dpd::InputError& err)
+        {
+            coreInputError(ad, err, "The adhesion's parameters are not valid");
+        }
+        Info<< "Adhesion between the bodies' shells: " << p.energyPerArea
+            << " J/m2 at the gap " << p.gap << " m, width " << p.width
+            << " m, cut off at " << p.cutoff << " m" << nl << endl;
     }
 }
 

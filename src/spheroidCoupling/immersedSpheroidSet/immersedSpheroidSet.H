@@ -39,8 +39,11 @@ Description
     sub-step the optional contact between their shells (\c bodyContact,
     dpd::ShellContact: F = F_0 (1 - s/r)^2 along the gap s between a vertex
     and the nearest point of another body's shell, the reaction on that
-    triangle's vertices; pairwise, so momentum is exact) from the positions
-    at the sub-step's start, held over it.
+    triangle's vertices; pairwise, so momentum is exact) and the optional
+    cell-cell adhesion (\c bodyAdhesion, dpd::ShellAdhesion: a Morse well
+    u = (eps/2) a_i [(1 - exp(-(s - s_0)/rho))^2 - 1] per vertex of area a_i
+    = A_0/N_v, cut off at s_c) from the positions at the sub-step's start,
+    held over it.
 
 Usage
     \verbatim
@@ -49,12 +52,24 @@ Usage
         range       2e-6;           // r [m]
         strength    1e-9;           // F_0 [N]
     }
+    bodyAdhesion
+    {
+        energyPerArea   1e-5;       // eps [J/m2]
+        gap             5e-7;       // s_0 [m]
+        width           2.5e-7;     // rho [m]
+        cutoff          2e-6;       // s_c [m]
+    }
     \endverbatim
     \table
         Property    | Description                            | Required | Default
         bodyContact | sub-dictionary: the shells' contact    | no  | none (shells may cross)
         bodyContact/range | r [m], (0, 1e-3]                 | yes |
         bodyContact/strength | F_0 [N], (0, 1]               | yes |
+        bodyAdhesion | sub-dictionary: the cells' adhesion   | no  | none
+        bodyAdhesion/energyPerArea | eps [J/m2], (0, 1]      | yes |
+        bodyAdhesion/gap | s_0 [m], [0, 1e-3]                | yes |
+        bodyAdhesion/width | rho [m], (0, 1e-3]              | yes |
+        bodyAdhesion/cutoff | s_c [m], (s_0, 1e-3]           | yes |
     \endtable
     At the start every body's shell must lie in the mesh and outside every
     other body's shell (FatalIOError naming the bodies).
@@ -72,6 +87,7 @@ SourceFiles
 #include "PtrList.H"
 
 #include "shellContact.h"
+#include "shellAdhesion.h"
 
 #include <memory>
 
@@ -94,8 +110,13 @@ class immersedSpheroidSet
         //- The bodies (one, unnamed, without a list bodies)
         PtrList<immersedSpheroid> bodies_;
 
-        //- The shells' contact (bodyContact; null: none)
+        //- The shells' contact (bodyContact) and adhesion (bodyAdhesion;
+        //  null: none)
         std::unique_ptr<dpd::ShellContact> contact_;
+        std::unique_ptr<dpd::ShellAdhesion> adhesion_;
+
+        //- Per body: the fixed area of a vertex, A_0/N_v [m2]
+        std::vector<double> vertexArea_;
 
         //- Per body: shell positions and contact forces [SI], and the
         //  contact's views of them
@@ -123,7 +144,11 @@ class immersedSpheroidSet
         //- Each body's shell in the mesh, outside the others (at the start)
         void checkPlacement(const PtrList<dictionary>& dicts) const;
 
-        //- The contact forces of the current positions, to the bodies
+        //- Read bodyContact and bodyAdhesion
+        void readInteractions(const dictionary& top);
+
+        //- The contact and adhesion forces of the current positions, to
+        //  the bodies
         void updateContact();
 
         //- Write the one cloud of the bodies' vertices

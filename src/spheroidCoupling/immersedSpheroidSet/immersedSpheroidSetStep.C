@@ -46,7 +46,12 @@ void Foam::immersedSpheroidSet::updateContact()
     }
 
     // Exact skip: no two shells' bounding boxes within the search range
-    const scalar r = contact_->searchRange();
+    const scalar r =
+        max
+        (
+            contact_ ? contact_->searchRange() : scalar(0),
+            adhesion_ ? adhesion_->parameters().cutoff : scalar(0)
+        );
     bool near = false;
     for (label i = 0; i < bodies_.size() && !near; ++i)
     {
@@ -61,10 +66,16 @@ void Foam::immersedSpheroidSet::updateContact()
               && (loJ.array() - r <= hiI.array())).all();
         }
     }
-    if (near)
+    if (near && contact_)
     {
         const dpd::ContactResult res =
             contact_->addForces(surfaces_, forcePointers_);
+        minGap_ = min(minGap_, res.minDistance);
+    }
+    if (near && adhesion_)
+    {
+        const dpd::ContactResult res =
+            adhesion_->addForces(surfaces_, vertexArea_, forcePointers_);
         minGap_ = min(minGap_, res.minDistance);
     }
     forAll(bodies_, i)
@@ -152,7 +163,7 @@ void Foam::immersedSpheroidSet::correct
         const label nSub = bodies_[0].nSubSteps();
         for (label k = 0; k < nSub; ++k)
         {
-            if (contact_)
+            if (contact_ || adhesion_)
             {
                 updateContact();
             }
@@ -192,11 +203,11 @@ void Foam::immersedSpheroidSet::report(const volVectorField& U) const
             bodies_[0].fluidDensity()*gSum(U.primitiveField()*mesh_.V().field());
         Info<< "Spheroids: momentum fluid " << Pf << " particles " << Pp
             << " total " << Pf + Pp << " [kg m/s]";
-        if (contact_ && minGap_ < contact_->range())
+        if ((contact_ || adhesion_) && minGap_ < GREAT)
         {
             Info<< "; smallest gap between shells " << minGap_ << " m";
         }
-        else if (contact_)
+        else if (contact_ || adhesion_)
         {
             Info<< "; no shells within the contact range";
         }
@@ -229,7 +240,7 @@ void Foam::immersedSpheroidSet::summary(const scalar cpuPU) const
         }
         bodies_[i].summary(cpuPU);
     }
-    if (contact_ && nSteps_)
+    if ((contact_ || adhesion_) && nSteps_)
     {
         Info<< "Contact between the shells: " << contactCpu_/nSteps_
             << " s CPU per fluid step (" << bodies_[0].nSubSteps()

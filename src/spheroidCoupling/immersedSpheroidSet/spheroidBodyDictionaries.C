@@ -27,6 +27,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "spheroidBodyDictionaries.H"
+#include "spheroidCluster.H"
+#include "spheroidEntryChecks.H"
 #include "IOdictionary.H"
 #include "HashSet.H"
 
@@ -34,7 +36,7 @@ License
 
 const Foam::wordList& Foam::spheroidBodyDictionaries::setEntries()
 {
-    static const wordList e({"bodies", "materials", "bodyContact"});
+    static const wordList e({"bodies", "materials", "bodyContact", "bodyAdhesion"});
     return e;
 }
 
@@ -45,7 +47,19 @@ bool Foam::spheroidBodyDictionaries::isSet(const dictionary& top)
 }
 
 
-Foam::wordList Foam::spheroidBodyDictionaries::names(const dictionary& top)
+namespace
+{
+
+using namespace Foam;
+
+// The list's entries, a cluster expanded into its cells: names and each
+// body's own entries
+void expand
+(
+    const dictionary& top,
+    wordList& names,
+    PtrList<dictionary>& own
+)
 {
     const entry& e = top.lookupEntry("bodies", keyType::LITERAL);
     const bool isList =
@@ -67,8 +81,9 @@ Foam::wordList Foam::spheroidBodyDictionaries::names(const dictionary& top)
             << " list: give at least one body, or remove it for the one"
             << " spheroid" << exit(FatalIOError);
     }
-    wordList n(list.size());
-    wordHashSet seen;
+
+    DynamicList<word> n;
+    DynamicList<dictionary*> d;
     forAll(list, i)
     {
         const word& name = list[i].keyword();
@@ -79,16 +94,88 @@ Foam::wordList Foam::spheroidBodyDictionaries::names(const dictionary& top)
                 << top.name() << " is not a dictionary: expected " << name
                 << " { centre (x y z); ... }" << exit(FatalIOError);
         }
+        dictionary b(list[i].dict());
+        b.name() = top.name()/"bodies"/name;
+        if (!b.found("type", keyType::LITERAL))
+        {
+            n.append(name);
+            d.append(new dictionary(b));
+            continue;
+        }
+        const word type(b.get<word>("type", keyType::LITERAL));
+        if (type != "cluster")
+        {
+            FatalIOErrorInFunction(b)
+                << "Entry 'type' = " << type << " of body '" << name << "' in"
+                << " dictionary " << top.name() << ": the only type is"
+                << " cluster (cells packed about a centre); a single body"
+                << " has no type" << exit(FatalIOError);
+        }
+        using namespace spheroidFoam;
+        const label cells = getLabelOrDefault(b, "cells", 0, 1);
+        if (cells > 100)
+        {
+            FatalIOErrorInFunction(b)
+                << "Entry 'cells' = " << cells << " of cluster '" << name
+                << "' in dictionary " << top.name() << ": expected 1 to 100"
+                << exit(FatalIOError);
+        }
+        const scalar dc = getInRange(b, "cellDiameter", 0, 1e-2, true, false, "m");
+        const scalar gap = getInRangeOrDefault(b, "gap", 0, 0, 1e-3, false, false, "m");
+        if (!b.found("centre", keyType::LITERAL))
+        {
+            FatalIOErrorInFunction(b)
+                << "Entry 'centre' (x y z) [m] of cluster '" << name << "' not"
+                << " found in dictionary " << top.name() << exit(FatalIOError);
+        }
+        const vector c(b.get<vector>("centre", keyType::LITERAL));
+        const label seed0 = b.getOrDefault<label>("seed", 1, keyType::LITERAL);
+        const List<vector> x(spheroidCluster::centres(cells, dc, gap, c));
+        forAll(x, k)
+        {
+            dictionary* cell = new dictionary(b);
+            for (const word& w : {"type", "cells", "cellDiameter", "gap"})
+            {
+                cell->remove(w);
+            }
+            cell->set("diameter", dc);
+            cell->set("centre", x[k]);
+            cell->set("seed", seed0 + k);
+            n.append(name + Foam::name(k));
+            d.append(cell);
+        }
+    }
+
+    names.transfer(n);
+    own.setSize(d.size());
+    forAll(d, i)
+    {
+        own.set(i, d[i]);
+    }
+
+    wordHashSet seen;
+    for (const word& name : names)
+    {
         if (!seen.insert(name))
         {
             FatalIOErrorInFunction(top)
                 << "Body '" << name << "' appears twice in the list 'bodies' of"
                 << " dictionary " << top.name() << ": every body needs its own"
-                << " name (its outputs are postProcessing/spheroid/<name>)"
+                << " name (its outputs are postProcessing/spheroid/<name>; a"
+                << " cluster's cells are <name>0, <name>1, ...)"
                 << exit(FatalIOError);
         }
-        n[i] = name;
     }
+}
+
+} // End anonymous namespace
+
+
+Foam::wordList Foam::spheroidBodyDictionaries::names(const dictionary& top)
+{
+    wordList n;
+    PtrList<dictionary> own;
+    expand(top, n, own);
     return n;
 }
 
@@ -98,11 +185,9 @@ Foam::PtrList<Foam::dictionary> Foam::spheroidBodyDictionaries::bodies
     const dictionary& top
 )
 {
-    const wordList bodyNames(names(top));
-    const PtrList<entry> list
-    (
-        top.lookupEntry("bodies", keyType::LITERAL).stream()
-    );
+    wordList bodyNames;
+    PtrList<dictionary> list;
+    expand(top, bodyNames, list);
     const dictionary& materials = top.subOrEmptyDict("materials");
 
     // The shared entries
@@ -116,7 +201,7 @@ Foam::PtrList<Foam::dictionary> Foam::spheroidBodyDictionaries::bodies
     forAll(list, i)
     {
         const word& name = bodyNames[i];
-        const dictionary& own = list[i].dict();
+        const dictionary& own = list[i];
         autoPtr<dictionary> d(new dictionary(shared));
         d->name() = top.name()/"bodies"/name;
 
@@ -125,7 +210,7 @@ Foam::PtrList<Foam::dictionary> Foam::spheroidBodyDictionaries::bodies
             const word m(own.get<word>("material", keyType::LITERAL));
             if (!materials.isDict(m))
             {
-                FatalIOErrorInFunction(own)
+                FatalIOErrorInFunction(top)
                     << "Entry 'material' = " << m << " of body '" << name
                     << "' in dictionary " << top.name() << ": no material of"
                     << " that name in 'materials' (its materials: "

@@ -52,11 +52,23 @@ Usage
     );
     bodyContact { range 2e-6; strength 1e-9; }   // immersedSpheroidSet
     \endverbatim
+    A list entry of \c type \c cluster is a cluster of cells, each a body
+    named \<name\>0, \<name\>1, ... with the cluster's other entries (its
+    material, shape, ...), diameter \c cellDiameter, seed \c seed + k and
+    its centre from spheroidCluster::centres:
+    \verbatim
+        tumour  { type cluster; cells 6; cellDiameter 20e-6; gap 5e-7;
+                  centre (0 0 -4e-4); seed 1; material soft; }
+    \endverbatim
     \table
         Property  | Description                                  | Required | Default
         bodies    | list of name { entries }: each a spheroid's entries | no | one spheroid
         materials | name { entries } of the bodies' \c material  | no  | none
         material  | (in a body) the name of an entry of materials | no | none
+        type      | (in a body) cluster: the entry is a cluster of cells | no | a single body
+        cells     | (cluster) number of cells, 1 to 100          | cluster |
+        cellDiameter | (cluster) each cell's diameter [m]       | cluster |
+        gap       | (cluster) gap between neighbouring cells [m] | no  | 0
     \endtable
     Bad input is a FatalIOError naming the body and the entry: a list entry
     that is not a dictionary, a name twice, a material that
