@@ -10,6 +10,7 @@
 # and a spheroid wider than the narrowest passage: a WARNING with both
 # sizes, the mesh still made (exit 0).
 . "$(dirname "$0")/caseTestFunctions"
+. "$(dirname "$0")/channelFromCADFunctions"
 
 base=$(copyTutorial deviceFromCAD channelFromCADBadInput)
 (cd "$base" && geometry/makeDevice geometry > log.makeDevice 2>&1) \
@@ -26,21 +27,9 @@ prepare() {
     (cd "$dir" && eval "$2") || fail "$1: cannot make the bad input"
 }
 
-# expectFailure <what> <commands> <pattern>...: nonzero exit, no mesh, each
-# pattern in the messages on stderr
-expectFailure() {
-    local what=$1 cmds=$2 pattern; shift 2
-    prepare "$what" "$cmds"
-    if (cd "$dir" && spheroidChannelFromCAD -test > log.out 2> log.err); then
-        fail "$what: spheroidChannelFromCAD exited with 0 (see $dir)"
-    fi
-    [ -d "$dir/constant/polyMesh" ] && fail "$what: a mesh was written (see $dir)"
-    grep -q "FATAL IO ERROR" "$dir/log.err" || fail "$what: no error on stderr (see $dir/log.err)"
-    for pattern in "$@"; do
-        grep -q -- "$pattern" "$dir/log.err" || fail "$what: no '$pattern' in $dir/log.err"
-    done
-    pass "$what: refused: $(grep -A2 'FATAL IO ERROR' "$dir/log.err" | tail -2 | tr -s ' ' | cut -c1-150 | tr '\n' ' ')"
-}
+# expectFailure <what> <commands> <pattern>...: refused (channelFromCADFunctions)
+makeCopy() { prepare "$@"; }
+expectFailure() { expectMeshFailure "$@"; }
 useStl='foamDictionary system/channelDict -entry cadFile -set "\"geometry/device.stl\"" > /dev/null'
 
 # An open STL: the first facet removed (its three edges become boundary edges)

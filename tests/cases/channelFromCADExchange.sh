@@ -18,6 +18,7 @@
 # a name given for an IGES file (its import keeps no names: the error says
 # so), and for the tutorial's STL of one solid (gmsh named it "Created").
 . "$(dirname "$0")/caseTestFunctions"
+. "$(dirname "$0")/channelFromCADFunctions"
 
 base=$(copyTutorial deviceFromCAD channelFromCADExchange)
 (cd "$base" && geometry/makeDevice geometry > log.makeDevice 2>&1) \
@@ -46,43 +47,8 @@ variant() {
 setCad() { echo "foamDictionary $dict -entry cadFile -set '\"geometry/$1\"' > /dev/null"; }
 byName="foamDictionary $dict -entry inlet -set '{ name fluidIn; }' > /dev/null && foamDictionary $dict -entry outlet -set '{ name fluidOut; }' > /dev/null"
 
-relDiff() { awk -v a="$1" -v b="$2" 'BEGIN { d = (a - b)/b; printf "%.3e", d < 0 ? -d : d }'; }
-figures() { sed -n "s/^$2 *{ *mesh *\([^;]*\); *cad *\([^;]*\);.*/\1 \2/p" "$1"; }
 nFaces() { foamDictionary -entry "entry0/$2/nFaces" -value "$1/constant/polyMesh/boundary"; }
-# The analytical volume of makeDevice's outline (as tests/cases/deviceFromCAD.sh)
-volume=$(awk 'BEGIN {
-    leg1 = 0.6*1.7 - 4*0.2^2/2 - 2*0.2*0.4
-    bend = atan2(1, 1)*(0.9^2 - 0.3^2)
-    leg2 = 0.6*1.75 - 4*0.175^2/2 - 2*0.175*0.4
-    printf "%.12g", (leg1 + bend + leg2)*0.4*1e-9 }')
-
-# checkCase <tag>: the mesh of $dir against its CAD and the outline
-checkCase() {
-    local tag=$1 g="$dir/constant/deviceGeometry" p t m c
-    grep -q '^Mesh OK' "$dir/log.checkMesh" || fail "$tag: checkMesh failed"
-    for p in inlet:patch outlet:patch walls:wall; do
-        t=$(foamDictionary -entry "entry0/${p%%:*}/type" -value "$dir/constant/polyMesh/boundary" 2>/dev/null) \
-            || fail "$tag: no patch ${p%%:*}"
-        [ "$t" = "${p#*:}" ] || fail "$tag: patch ${p%%:*} is of type $t, not ${p#*:}"
-    done
-    [ "$(foamDictionary -entry entry0 -keywords "$dir/constant/polyMesh/boundary" | wc -l)" = 3 ] \
-        || fail "$tag: more patches than inlet, outlet, walls"
-    pass "$tag: checkMesh OK; patches inlet, outlet (patch), walls (wall)"
-    for p in inlet outlet walls volume; do
-        read -r m c <<< "$(figures "$g" $p)"
-        [ -n "$c" ] || fail "$tag: no $p in $g"
-        assertLess "$(relDiff "$m" "$c")" 0.01 "$tag: $p of the mesh ($m) vs the CAD ($c), relative"
-    done
-    # the STL is faceted: its arcs are chords of at most 3 degrees (as in
-    # tests/cases/deviceFromCAD.sh), 1.2e-4 of the volume
-    read -r m c <<< "$(figures "$g" volume)"
-    local lim=1e-6; [ "${tag%% *}" = STL ] && lim=2e-4
-    assertLess "$(relDiff "$c" "$volume")" $lim "$tag: CAD volume $c vs the analytical $volume m3"
-    for p in inlet outlet; do
-        read -r m c <<< "$(figures "$g" $p)"
-        assertLess "$(relDiff "$c" 2.4e-07)" 1e-6 "$tag: CAD $p area $c vs 600 x 400 um"
-    done
-}
+checkCase() { checkDeviceMesh "$dir" "$1" "$([ "${1%% *}" = STL ] && echo yes || echo no)"; }
 
 # The tutorial's STEP with planes: the reference face counts
 variant planes ":"
@@ -131,21 +97,9 @@ for p in inlet outlet; do
 done
 pass "STL solids: inlet and outlet have the faces of the planes' mesh ($(nFaces "$dir" inlet), $(nFaces "$dir" outlet))"
 
-# expectFailure <what> <commands> <pattern>...: nonzero exit, no mesh, each
-# pattern on stderr
-expectFailure() {
-    local what=$1 cmds=$2 pattern; shift 2
-    variant "bad.${what// /_}" "$cmds"
-    if (cd "$dir" && spheroidChannelFromCAD -test > log.out 2> log.err); then
-        fail "$what: spheroidChannelFromCAD exited with 0 (see $dir)"
-    fi
-    [ -d "$dir/constant/polyMesh" ] && fail "$what: a mesh was written (see $dir)"
-    grep -q "FATAL IO ERROR" "$dir/log.err" || fail "$what: no error on stderr (see $dir/log.err)"
-    for pattern in "$@"; do
-        grep -q -- "$pattern" "$dir/log.err" || fail "$what: no '$pattern' in $dir/log.err"
-    done
-    pass "$what: refused: $(grep -A2 'FATAL IO ERROR' "$dir/log.err" | tail -2 | tr -s ' ' | cut -c1-160 | tr '\n' ' ')"
-}
+# expectFailure <what> <commands> <pattern>...: refused (channelFromCADFunctions)
+makeCopy() { variant "bad.${1// /_}" "$2"; }
+expectFailure() { expectMeshFailure "$@"; }
 expectFailure "unknown face name" \
     "$(setCad device-named.step) && foamDictionary $dict -entry inlet -set '{ name fluidInlet; }' > /dev/null" \
     "file: $dict, entry: inlet/name" "no face or physical group named 'fluidInlet'" "its names: fluidIn fluidOut"

@@ -14,59 +14,18 @@
 # - pressureDrop instead of flowRate: 0/p = dp/rho at the inlet, 0 at the
 #   outlet; the bare flow conserves mass, and is linear in the drop.
 . "$(dirname "$0")/caseTestFunctions"
+. "$(dirname "$0")/channelFromCADFunctions"
 
 dir=$(copyTutorial deviceFromCAD deviceFromCAD)
 (cd "$dir" && ./Allrun -test > log.Allrun 2>&1) || fail "Allrun -test (see $dir/log.Allrun)"
 
-# mesh and CAD figures of a row "<name> { mesh <m>; cad <c>; ... }" of
-# constant/deviceGeometry, at full precision (foamDictionary prints 6 digits)
-figures() { sed -n "s/^$2 *{ *mesh *\([^;]*\); *cad *\([^;]*\);.*/\1 \2/p" "$1"; }
-relDiff() { awk -v a="$1" -v b="$2" 'BEGIN { d = (a - b)/b; printf "%.3e", d < 0 ? -d : d }'; }
-
-# Analytical figures of the device (geometry/makeDevice, mm -> m): the
-# outline is leg 1 (0.6 x 1.7 mm less two 45-deg tapers of 0.2 mm and the
-# 0.4 mm constriction of width 0.2 mm), the quarter annulus of radii 0.3 and
-# 0.9 mm, leg 2 (0.6 x 1.75 mm less tapers of 0.175 mm and the 0.4 mm
-# constriction of width 0.25 mm); height 0.4 mm
-volume=$(awk 'BEGIN {
-    leg1 = 0.6*1.7 - 4*0.2^2/2 - 2*0.2*0.4
-    bend = atan2(1, 1)*(0.9^2 - 0.3^2)
-    leg2 = 0.6*1.75 - 4*0.175^2/2 - 2*0.175*0.4
-    printf "%.12g", (leg1 + bend + leg2)*0.4*1e-9 }')
-inletArea=2.4e-07
-
 for case in "$dir" "$dir/fromSTL"; do
     tag=$(basename "$case"); [ "$tag" = fromSTL ] || tag=fromSTEP
     g="$case/constant/deviceGeometry"
-    grep -q '^Mesh OK' "$case/log.checkMesh" || fail "$tag: checkMesh failed"
-    ! grep -qi 'failed' "$case/log.checkMesh" || fail "$tag: checkMesh reports a failed check"
-    pass "$tag: checkMesh: Mesh OK, no failed checks"
-    for p in inlet:patch outlet:patch walls:wall; do
-        t=$(foamDictionary -entry "entry0/${p%%:*}/type" -value "$case/constant/polyMesh/boundary" 2>/dev/null) \
-            || fail "$tag: no patch ${p%%:*}"
-        [ "$t" = "${p#*:}" ] || fail "$tag: patch ${p%%:*} is of type $t, not ${p#*:}"
-    done
-    [ "$(foamDictionary -entry entry0 -keywords "$case/constant/polyMesh/boundary" | wc -l)" = 3 ] \
-        || fail "$tag: more patches than inlet, outlet, walls"
-    pass "$tag: patches inlet, outlet (patch), walls (wall)"
+    faceted=no; [ "$tag" = fromSTL ] && faceted=yes
+    checkDeviceMesh "$case" $tag $faceted
     tol=$(foamDictionary -entry geometryTolerance -value "$g") || fail "$tag: no $g"
     assertLess "$(relDiff "$tol" 0.01)" 1e-12 "$tag: geometryTolerance is the documented 1 %"
-    for p in inlet outlet walls volume; do
-        read -r m c <<< "$(figures "$g" $p)"
-        [ -n "$c" ] || fail "$tag: no $p in $g"
-        assertLess "$(relDiff "$m" "$c")" "$tol" "$tag: $p of the mesh ($m) vs the CAD ($c), relative"
-    done
-    # The CAD's figures themselves: exact for the STEP; the STL is faceted:
-    # its arcs are chords of at most 3 degrees (makeDevice), so the quarter
-    # annulus of the bend, a quarter of the volume, loses at most
-    # theta^2/6 = 4.6e-4 of its area: 1.2e-4 of the volume
-    read -r m c <<< "$(figures "$g" volume)"
-    lim=1e-6; [ "$tag" = fromSTL ] && lim=2e-4
-    assertLess "$(relDiff "$c" "$volume")" $lim "$tag: CAD volume $c vs the analytical $volume m3"
-    for p in inlet outlet; do
-        read -r m c <<< "$(figures "$g" $p)"
-        assertLess "$(relDiff "$c" $inletArea)" 1e-6 "$tag: CAD $p area $c vs 600 x 400 um"
-    done
     w=$(sed -n 's/^narrowestPassage *\([^;]*\);/\1/p' "$g")
     assertLess "$(relDiff "$w" 200e-6)" 1e-3 "$tag: narrowest passage $w m vs constriction 1 (200 um)"
 done
