@@ -7,80 +7,15 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "counterRng.h"
-#include "sphereMesh.h"
+#include "shellTestSupport.h"
 
 namespace {
 
-using dpd::AdhesionParameters;
-using dpd::ContactResult;
-using dpd::ContactSurface;
-using dpd::Points;
-using dpd::ShellAdhesion;
-using dpd::Triangle;
-using dpd::Vec3;
-
-struct Body { Points x; std::vector<Triangle> tri; double area = 0.0; };
-struct Outcome { std::vector<Points> F; ContactResult res; };
-
-Outcome evaluate(ShellAdhesion& adhesion, const std::vector<Body>& bodies) {
-  Outcome out;
-  std::vector<ContactSurface> s;
-  std::vector<double> area;
-  for (const Body& b : bodies) {
-    s.push_back({&b.x, &b.tri});
-    area.push_back(b.area);
-    out.F.push_back(Points::Zero(3, b.x.cols()));
-  }
-  std::vector<Points*> F;
-  for (Points& f : out.F) F.push_back(&f);
-  out.res = adhesion.addForces(s, area, F);
-  return out;
-}
-
-// The law written out from its definition: U(s) and U'(s) for one vertex
-// of area a (u = Morse, shifted-force cut-off, linear inside).
-struct Law {
-  AdhesionParameters p;
-  double a;
-  double u(double s) const {
-    return 0.5 * p.energyPerArea * a * (std::pow(1.0 - std::exp(-(s - p.gap) / p.width), 2) - 1.0);
-  }
-  double du(double s) const {
-    const double e = std::exp(-(s - p.gap) / p.width);
-    return p.energyPerArea * a * (1.0 - e) * e / p.width;
-  }
-  double U(double s) const {
-    if (s >= p.cutoff) return 0.0;
-    if (s < 0.0) return U(0.0) + s * dU(0.0);
-    return u(s) - u(p.cutoff) - (s - p.cutoff) * du(p.cutoff);
-  }
-  double dU(double s) const {
-    if (s >= p.cutoff) return 0.0;
-    return du(std::max(s, 0.0)) - du(p.cutoff);
-  }
-};
-
-// A sphere mesh with each coordinate moved by up to +-amp, turned by a
-// random rotation and centred at c; vertex area 4 pi R^2 / N.
-Body sphere(int nv, double radius, const Vec3& c, double amp, std::uint64_t seed) {
-  const dpd::TriMesh m = dpd::makeSphere(nv, radius);
-  const dpd::CounterRng rng(seed, 0, 0);
-  const Eigen::Quaterniond q(rng.gaussian(0, 100), rng.gaussian(1, 100), rng.gaussian(2, 100),
-                             rng.gaussian(3, 100));
-  const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
-  Body b{Points(3, m.numVertices()), m.tri, 4.0 * M_PI * radius * radius / m.numVertices()};
-  for (int i = 0; i < m.numVertices(); ++i) {
-    const Vec3 e(rng.uniform(i, 0), rng.uniform(i, 1), rng.uniform(i, 2));
-    b.x.col(i) = c + R * (m.x.col(i) + amp * (2.0 * e - Vec3::Ones()));
-  }
-  return b;
-}
+using namespace shellTest;
 
 // A flat square sheet [x0, x0 + L] x [y0, y0 + L] at height z, n x n cells
 // of two triangles, normal +z if up, else -z; vertex area L^2 / (n + 1)^2.
@@ -95,12 +30,6 @@ Body sheet(double L, int n, double x0, double y0, double z, bool up) {
       b.tri.push_back(up ? Triangle{v, tr, t} : Triangle{v, t, tr});
     }
   return b;
-}
-
-double maxForce(const Outcome& o) {
-  double m = 0.0;
-  for (const Points& f : o.F) m = std::max(m, f.colwise().norm().maxCoeff());
-  return m;
 }
 
 }  // namespace
@@ -191,31 +120,13 @@ TEST(ShellAdhesion, ForceIsMinusTheEnergyGradient) {
   const double e0 = std::exp(p.gap / p.width);
   const double maxCurvature = 0.5 * p.energyPerArea * bodies[0].area * (4.0 * e0 * e0 - 2.0 * e0) /
                               (p.width * p.width);
-  int checked = 0, skipped = 0, zeros = 0;
-  for (int b = 0; b < 2; ++b)
-    for (int i = 0; i < bodies[b].x.cols(); ++i) {
-      const double fi = base.F[b].col(i).norm();
-      if (fi == 0.0 && i % 10 != 0) continue;  // a sample of the idle vertices
-      for (int d = 0; d < 3; ++d) {
-        const double x0 = bodies[b].x(d, i);
-        bodies[b].x(d, i) = x0 + h;
-        const double ep = evaluate(adhesion, bodies).res.energy;
-        bodies[b].x(d, i) = x0 - h;
-        const double em = evaluate(adhesion, bodies).res.energy;
-        bodies[b].x(d, i) = x0;
-        // a kink (nearest triangle switching inside the step): skip
-        if (std::abs(ep - 2.0 * base.res.energy + em) > 5.0 * h * h * maxCurvature && ++skipped)
-          continue;
-        // relative to the vertex's force, at least 1e-2 of the largest
-        const double fd = -(ep - em) / (2.0 * h);
-        EXPECT_LT(std::abs(fd - base.F[b](d, i)), 1e-5 * std::max(fi, 1e-2 * scale))
-            << "body " << b << " vertex " << i;
-        ++(fi > 0.0 ? checked : zeros);
-      }
-    }
-  EXPECT_GT(checked, 200);
-  EXPECT_GT(zeros, 100);
-  EXPECT_LT(skipped, checked / 20 + 1);
+  // a kink: a second difference above 5 h^2 of that; relative to the
+  // vertex's force, at least 1e-2 of the largest
+  const GradientCount n = expectForceIsMinusTheEnergyGradient(
+      adhesion, bodies, base, h, 5.0 * h * h * maxCurvature, 1e-2 * scale);
+  EXPECT_GT(n.checked, 200);
+  EXPECT_GT(n.zeros, 100);
+  EXPECT_LT(n.skipped, n.checked / 20 + 1);
 }
 
 // Sum F = 0 and sum x × F = 0 (about the origin, far from the bodies).
@@ -224,20 +135,7 @@ TEST(ShellAdhesion, MomentumAndTorqueConserved) {
   const Vec3 c(5.0, -3.0, 2.0);
   const std::vector<Body> bodies{sphere(400, 1.0, c, 0.02, 3),
                                  sphere(250, 0.8, c + Vec3(0.4, 1.7, 0.3), 0.02, 4)};
-  const Outcome out = evaluate(adhesion, bodies);
-  ASSERT_GT(out.res.pairs, 20);
-  Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
-  double sumF = 0.0, sumXF = 0.0;
-  for (int b = 0; b < 2; ++b)
-    for (int i = 0; i < bodies[b].x.cols(); ++i) {
-      const Vec3 x = bodies[b].x.col(i), f = out.F[b].col(i);
-      force += f;
-      torque += x.cross(f);
-      sumF += f.norm();
-      sumXF += x.norm() * f.norm();
-    }
-  EXPECT_LT(force.norm(), 1e-12 * sumF);
-  EXPECT_LT(torque.norm(), 1e-12 * sumXF);
+  expectMomentumAndTorqueConserved(adhesion, bodies);
 }
 
 // Two parallel square sheets of area A facing each other at the gap s0:

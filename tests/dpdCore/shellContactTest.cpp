@@ -6,118 +6,27 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
-#include "counterRng.h"
-#include "sphereMesh.h"
+#include "shellTestSupport.h"
 
 namespace {
 
-using dpd::ContactResult;
-using dpd::ContactSurface;
-using dpd::Points;
-using dpd::ShellContact;
-using dpd::Triangle;
-using dpd::Vec3;
+using namespace shellTest;
 
-struct Body { Points x; std::vector<Triangle> tri; };
-struct Outcome { std::vector<Points> F; ContactResult res; };
-
-Outcome evaluate(ShellContact& contact, const std::vector<Body>& bodies) {
-  Outcome out;
-  std::vector<ContactSurface> s;
-  for (const Body& b : bodies) {
-    s.push_back({&b.x, &b.tri});
-    out.F.push_back(Points::Zero(3, b.x.cols()));
-  }
-  std::vector<Points*> F;
-  for (Points& f : out.F) F.push_back(&f);
-  out.res = contact.addForces(s, F);
-  return out;
-}
-
-// A sphere mesh with each coordinate moved by up to +-amp, turned by a
-// random rotation and centred at c.
-Body sphere(int nv, double radius, const Vec3& c, double amp, std::uint64_t seed) {
-  const dpd::TriMesh m = dpd::makeSphere(nv, radius);
-  const dpd::CounterRng rng(seed, 0, 0);
-  const Eigen::Quaterniond q(rng.gaussian(0, 100), rng.gaussian(1, 100), rng.gaussian(2, 100),
-                             rng.gaussian(3, 100));
-  const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
-  Body b{Points(3, m.numVertices()), m.tri};
-  for (int i = 0; i < m.numVertices(); ++i) {
-    const Vec3 e(rng.uniform(i, 0), rng.uniform(i, 1), rng.uniform(i, 2));
-    b.x.col(i) = c + R * (m.x.col(i) + amp * (2.0 * e - Vec3::Ones()));
-  }
-  return b;
-}
-
-// The closest point p on a triangle by another route than Ericson's
-// regions: the projection onto the plane if it falls inside, else the
-// nearest point of the three edges. Returns q - p (from q - corner, for
-// round-off) and the weights w (p = sum w_k corner k).
-Vec3 referenceClosest(const Vec3& q, const Vec3* y, Vec3& w) {
-  const Vec3 n = (y[1] - y[0]).cross(y[2] - y[0]);
-  const Vec3 qp = (q - y[0]).dot(n) / n.squaredNorm() * n, p0 = q - qp;
-  for (int k = 0; k < 3; ++k)
-    w[k] = (y[(k + 1) % 3] - p0).cross(y[(k + 2) % 3] - p0).dot(n) / n.squaredNorm();
-  if (w.minCoeff() >= 0.0) return qp;
-  Vec3 best = Vec3::Constant(std::numeric_limits<double>::infinity());
-  for (int k = 0; k < 3; ++k) {
-    const Vec3 u = y[k], e = y[(k + 1) % 3] - u;
-    const double t = std::clamp((q - u).dot(e) / e.squaredNorm(), 0.0, 1.0);
-    const Vec3 c = (q - u) - t * e;
-    if (c.squaredNorm() < best.squaredNorm()) {
-      best = c;
-      w = Vec3::Zero();
-      w[k] = 1.0 - t;
-      w[(k + 1) % 3] = t;
-    }
-  }
-  return best;
-}
-
-// The law summed over all (vertex, other body) pairs, every triangle tried.
+// The law summed over all (vertex, other body) pairs, every triangle tried;
+// the gap reported out to 2 r.
 Outcome bruteForce(double r, double F0, const std::vector<Body>& bodies) {
-  Outcome out;
-  for (const Body& b : bodies) out.F.push_back(Points::Zero(3, b.x.cols()));
-  for (std::size_t a = 0; a < bodies.size(); ++a)
-    for (int i = 0; i < bodies[a].x.cols(); ++i)
-      for (std::size_t b = 0; b < bodies.size(); ++b) {
-        if (b == a || bodies[b].tri.empty()) continue;
-        const Vec3 x = bodies[a].x.col(i);
-        Vec3 xp = Vec3::Constant(std::numeric_limits<double>::infinity()), w, n;
-        Triangle T{};
-        for (const Triangle& t : bodies[b].tri) {
-          const Vec3 y[3] = {bodies[b].x.col(t[0]), bodies[b].x.col(t[1]), bodies[b].x.col(t[2])};
-          Vec3 wt;
-          const Vec3 c = referenceClosest(x, y, wt);
-          if (c.squaredNorm() < xp.squaredNorm()) {
-            xp = c, w = wt, T = t;
-            n = (y[1] - y[0]).cross(y[2] - y[0]).normalized();
-          }
-        }
-        const double d = xp.norm();
-        const double s = xp.dot(n) >= 0.0 ? d : -d;
-        if (d < 2.0 * r) out.res.minDistance = std::min(out.res.minDistance, s);
-        if (d >= r) continue;
-        ++out.res.pairs;
-        out.res.energy += s >= 0 ? F0 * r / 3.0 * std::pow(1.0 - s / r, 3) : F0 * r / 3.0 - F0 * s;
-        const Vec3 g = d > 0.0 ? Vec3((s >= 0 ? 1.0 : -1.0) * xp / d) : n;
-        const Vec3 f = (s >= 0 ? F0 * std::pow(1.0 - s / r, 2) : F0) * g;
-        out.F[a].col(i) += f;
-        for (int k = 0; k < 3; ++k) out.F[b].col(T[k]) -= w[k] * f;
-      }
-  return out;
-}
-
-double maxForce(const Outcome& o) {
-  double m = 0.0;
-  for (const Points& f : o.F) m = std::max(m, f.colwise().norm().maxCoeff());
-  return m;
+  return allPairs(bodies, [&](const Body&, const NearestPoint& q,
+                              ContactResult& res) -> std::optional<double> {
+    if (q.d < 2.0 * r) res.minDistance = std::min(res.minDistance, q.s);
+    if (q.d >= r) return std::nullopt;
+    res.energy += q.s >= 0 ? F0 * r / 3.0 * std::pow(1.0 - q.s / r, 3) : F0 * r / 3.0 - F0 * q.s;
+    return q.s >= 0 ? F0 * std::pow(1.0 - q.s / r, 2) : F0;
+  });
 }
 
 }  // namespace
@@ -181,30 +90,13 @@ TEST(ShellContact, ForceIsMinusTheEnergyGradient) {
   ASSERT_GT(base.res.pairs, 20);
   ASSERT_LT(base.res.minDistance, -0.01);  // some vertices inside the other
   const double h = 1e-6;
-  int checked = 0, skipped = 0, zeros = 0;
-  for (int b = 0; b < 2; ++b)
-    for (int i = 0; i < bodies[b].x.cols(); ++i) {
-      const double fi = base.F[b].col(i).norm();
-      if (fi == 0.0 && i % 10 != 0) continue;  // a sample of the idle vertices
-      for (int d = 0; d < 3; ++d) {
-        const double x0 = bodies[b].x(d, i);
-        bodies[b].x(d, i) = x0 + h;
-        const double ep = evaluate(contact, bodies).res.energy;
-        bodies[b].x(d, i) = x0 - h;
-        const double em = evaluate(contact, bodies).res.energy;
-        bodies[b].x(d, i) = x0;
-        // a kink (nearest triangle switching inside the step): skip
-        if (std::abs(ep - 2.0 * base.res.energy + em) > 1e-9 && ++skipped) continue;
-        // relative to the vertex's force, at least 1e-2 F0 (round-off)
-        const double fd = -(ep - em) / (2.0 * h);
-        EXPECT_LT(std::abs(fd - base.F[b](d, i)), 1e-5 * std::max(fi, 1e-2 * F0))
-            << "body " << b << " vertex " << i;
-        ++(fi > 0.0 ? checked : zeros);
-      }
-    }
-  EXPECT_GT(checked, 150);
-  EXPECT_GT(zeros, 100);
-  EXPECT_LT(skipped, checked / 20 + 1);
+  // a kink: a second difference above 1e-9; relative to the vertex's
+  // force, at least 1e-2 F0 (round-off)
+  const GradientCount n =
+      expectForceIsMinusTheEnergyGradient(contact, bodies, base, h, 1e-9, 1e-2 * F0);
+  EXPECT_GT(n.checked, 150);
+  EXPECT_GT(n.zeros, 100);
+  EXPECT_LT(n.skipped, n.checked / 20 + 1);
 }
 
 // Sum F = 0 and sum x × F = 0 (about the origin, far from the bodies).
@@ -213,20 +105,7 @@ TEST(ShellContact, MomentumAndTorqueConserved) {
   const Vec3 c(5.0, -3.0, 2.0);
   const std::vector<Body> bodies{sphere(400, 1.0, c, 0.02, 3),
                                  sphere(250, 0.8, c + Vec3(0.4, 1.7, 0.3), 0.02, 4)};
-  const Outcome out = evaluate(contact, bodies);
-  ASSERT_GT(out.res.pairs, 20);
-  Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
-  double sumF = 0.0, sumXF = 0.0;
-  for (int b = 0; b < 2; ++b)
-    for (int i = 0; i < bodies[b].x.cols(); ++i) {
-      const Vec3 x = bodies[b].x.col(i), f = out.F[b].col(i);
-      force += f;
-      torque += x.cross(f);
-      sumF += f.norm();
-      sumXF += x.norm() * f.norm();
-    }
-  EXPECT_LT(force.norm(), 1e-12 * sumF);
-  EXPECT_LT(torque.norm(), 1e-12 * sumXF);
+  expectMomentumAndTorqueConserved(contact, bodies);
 }
 
 // Three shells and a cloud of lone points at random: the cell list gives
@@ -235,34 +114,11 @@ TEST(ShellContact, MomentumAndTorqueConserved) {
 // number).
 TEST(ShellContact, CellListMatchesAllPairs) {
   const double r = 0.15, F0 = 0.7;
-  const dpd::CounterRng rng(7, 0, 0);
-  auto unit = [&](int k) {
-    return Vec3(rng.gaussian(k, 0), rng.gaussian(k, 1), rng.gaussian(k, 2)).normalized();
-  };
-  const Vec3 c0(0.1, 0.2, -0.3);
-  std::vector<Body> bodies{sphere(420, 1.0, c0, 0.02, 5),
-                           sphere(300, 0.9, c0 + 1.84 * unit(1), 0.02, 6),
-                           sphere(520, 1.1, c0 + 2.03 * unit(2), 0.02, 7), Body{}};
-  bodies[3].x.resize(3, 60);  // lone points in and around body 0's surface
-  for (int i = 0; i < 60; ++i)
-    bodies[3].x.col(i) = c0 + (0.85 + 0.3 * rng.uniform(i, 9)) * unit(10 + i);
+  std::vector<Body> bodies = threeShellsAndACloud(1.84, 2.03);
   ShellContact contact(r, F0);
   const Outcome ref = bruteForce(r, F0, bodies);
   ASSERT_GT(ref.res.pairs, 50);
-  for (int pass = 0; pass < 2; ++pass) {
-    const Outcome out = evaluate(contact, bodies);
-    EXPECT_EQ(out.res.pairs, ref.res.pairs);
-    EXPECT_NEAR(out.res.energy, ref.res.energy, 1e-12 * ref.res.energy);
-    EXPECT_NEAR(out.res.minDistance, ref.res.minDistance, 1e-12);
-    const double scale = maxForce(ref);
-    for (std::size_t b = 0; b < bodies.size(); ++b) {
-      const Points refF = b < ref.F.size() ? ref.F[b] : Points::Zero(3, bodies[b].x.cols());
-      EXPECT_LT((out.F[b] - refF).cwiseAbs().maxCoeff(), 1e-12 * scale) << "body " << b;
-    }
-    evaluate(contact, {bodies[3], bodies[1]});  // other sizes in between
-    if (pass == 0) bodies.push_back(sphere(12, 1e-3, Vec3(1e12, -3e11, 7e11), 0.0, 10));
-  }
-  EXPECT_EQ(bodies.size(), 5u);
+  expectCellListMatches(contact, bodies, ref, 1e-12 * ref.res.energy);
 }
 
 // A shell folded flat onto itself (its faces within the range of each
@@ -271,16 +127,7 @@ TEST(ShellContact, CellListMatchesAllPairs) {
 TEST(ShellContact, NoSelfInteractionAndNothingBeyondTheRange) {
   const double r = 0.1;
   ShellContact contact(r, 1.0);
-  Body crumpled = sphere(400, 1.0, Vec3::Zero(), 0.0, 11);
-  for (int i = 0; i < crumpled.x.cols(); ++i) {
-    const double z = crumpled.x(2, i), x = crumpled.x(0, i);
-    crumpled.x(2, i) = 0.02 * z + 0.3 * std::sin(3.0 * x);  // flat and wavy
-  }
-  const Outcome alone = evaluate(contact, {crumpled});
-  EXPECT_EQ(alone.res.pairs, 0);
-  EXPECT_EQ(alone.res.energy, 0.0);
-  EXPECT_EQ(alone.F[0].cwiseAbs().maxCoeff(), 0.0);
-  EXPECT_EQ(alone.res.minDistance, std::numeric_limits<double>::infinity());
+  expectNoSelfInteraction(contact);
 
   // Vertices lie on the spheres, the faces inside them by at most the
   // sagitta of an edge: the gap is at least 1.5 r, and not much more.
