@@ -49,6 +49,15 @@ byName="foamDictionary $dict -entry inlet -set '{ name fluidIn; }' > /dev/null &
 
 nFaces() { foamDictionary -entry "entry0/$2/nFaces" -value "$1/constant/polyMesh/boundary"; }
 checkCase() { checkDeviceMesh "$dir" "$1" "$([ "${1%% *}" = STL ] && echo yes || echo no)"; }
+# sameFaces <tag>: the inlet and outlet of $dir have the face counts of $refDir's
+sameFaces() {
+    local p a b
+    for p in inlet outlet; do
+        a=$(nFaces "$refDir" $p) b=$(nFaces "$dir" $p)
+        [ -n "$a" ] && [ "$a" = "$b" ] || fail "$1: $p has $b faces, the planes' mesh $a"
+    done
+    pass "$1: inlet and outlet have the faces of the planes' mesh ($(nFaces "$dir" inlet), $(nFaces "$dir" outlet))"
+}
 
 # The tutorial's STEP with planes: the reference face counts
 variant planes ":"
@@ -65,11 +74,7 @@ checkCase IGES
 variant names "$(setCad device-named.step) && $byName"
 (cd "$dir" && spheroidChannelFromCAD -test > log.out 2> log.err) || fail "names: failed (see $dir/log.err)"
 checkCase "named STEP"
-for p in inlet outlet; do
-    a=$(nFaces "$refDir" $p) b=$(nFaces "$dir" $p)
-    [ -n "$a" ] && [ "$a" = "$b" ] || fail "named STEP: $p has $b faces, the planes' mesh $a"
-done
-pass "named STEP: inlet and outlet have the faces of the planes' mesh ($(nFaces "$dir" inlet), $(nFaces "$dir" outlet))"
+sameFaces "named STEP"
 
 # The STL in named solids, by names, against the same STL by planes
 awk '
@@ -91,11 +96,7 @@ refDir=$dir
 variant stlNames "$(setCad device-solids.stl) && $byName"
 (cd "$dir" && spheroidChannelFromCAD -test > log.out 2> log.err) || fail "STL by names: failed (see $dir/log.err)"
 checkCase "STL solids"
-for p in inlet outlet; do
-    a=$(nFaces "$refDir" $p) b=$(nFaces "$dir" $p)
-    [ -n "$a" ] && [ "$a" = "$b" ] || fail "STL solids: $p has $b faces, the planes' mesh $a"
-done
-pass "STL solids: inlet and outlet have the faces of the planes' mesh ($(nFaces "$dir" inlet), $(nFaces "$dir" outlet))"
+sameFaces "STL solids"
 
 # expectFailure <what> <commands> <pattern>...: refused (channelFromCADFunctions)
 makeCopy() { variant "bad.${1// /_}" "$2"; }
