@@ -1,11 +1,12 @@
 #!/bin/bash
 # spheroidFoam with a list of bodies, on bad input: each mistake stops the
-# run before the first step with a FatalIOError naming the body and the
-# entry: a name twice, bodies that overlap at the start, a body outside the
-# mesh, an unknown material, bodies not a list, a body that is not a
-# dictionary, a misspelt entry in a body, a bad bodyContact, a cluster of
-# an unknown type, without a cell diameter or of too many cells, an
-# adhesion cut off below its gap. About 40 s.
+# run before the first step with an error (a FatalIOError where an entry is
+# wrong) naming the body and the entry: a name twice, bodies that overlap at
+# the start, a body outside the mesh, an unknown material, bodies not a
+# list, a body that is not a dictionary, a misspelt entry in a body, a bad
+# bodyContact, a cluster of an unknown type, without a cell diameter or of
+# too many cells, an adhesion cut off below its gap, bodies whose couplings
+# add different terms to the momentum equation. About 40 s.
 . "$(dirname "$0")/caseTestFunctions"
 sp=constant/spheroidProperties
 
@@ -70,3 +71,5 @@ expectFail clusterCells "( c { type cluster; cells 200; cellDiameter 20e-6; cent
     "Entry 'cells' = 200 of cluster 'c'" "expected 1 to 100"
 expectFail adhesionCutoff "( $a $b )" "bodyAdhesion { energyPerArea 1e-5; gap 1e-6; width 1e-6; cutoff 5e-7; }" \
     "Entry 'cutoff' = 5e-07" "expected a value in (1e-06, 0.001"
+expectFail couplingTerms "( $a b { centre (90e-6 60e-6 60e-6); coupling { implicitFluidDrag true; } } )" "" \
+    "Bodies 'a' and 'b' of constant/spheroidProperties differ in the terms"

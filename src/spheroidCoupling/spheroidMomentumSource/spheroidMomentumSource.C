@@ -72,7 +72,27 @@ Foam::spheroidMomentumSource::spheroidMomentumSource
         return;     // spheroidMixture then stops: it finds no indicator
     }
 
+    // The terms' fields are made for the first body's coupling: every body
+    // must need the same ones
     const immersedSpheroid& first = (*spheroid_)[0];
+    for (label i = 1; i < spheroid_->size(); ++i)
+    {
+        const immersedSpheroid& b = (*spheroid_)[i];
+        if
+        (
+            b.implicitDrag() != first.implicitDrag()
+         || b.wallFilmOnFluid() != first.wallFilmOnFluid()
+        )
+        {
+            FatalErrorInFunction
+                << "Bodies '" << first.name() << "' and '" << b.name()
+                << "' of constant/spheroidProperties differ in the terms they"
+                << " add to the momentum equation (coupling/implicitFluidDrag,"
+                << " wall/lubrication/actsOn fluid): give every body the same"
+                << " coupling and wall entries (at the top level)"
+                << exit(FatalError);
+        }
+    }
     if (spheroid_->size() > 1)
     {
         work_.reset
