@@ -23,6 +23,11 @@ add_executable(setUpBench setUpBench.cpp)
 target_link_libraries(setUpBench PRIVATE dpdCore)
 target_compile_options(setUpBench PRIVATE -Wall -Wextra -march=x86-64-v2)
 
+# CPU time of the forces between touching shells (contact + adhesion).
+add_executable(shellPairBench shellPairBench.cpp)
+target_link_libraries(shellPairBench PRIVATE dpdCore)
+target_compile_options(shellPairBench PRIVATE -Wall -Wextra -march=x86-64-v2)
+
 # Benchmarks of the other plain-C++ parts (bench/<part>.cmake, each owns its own)
 foreach(part imagePipeline modelGap)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)

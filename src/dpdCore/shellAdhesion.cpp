@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Shell-shell adhesion: the cut-off Morse law on each (vertex, other body)
-// pair found by ShellProximity (see shellAdhesion.h).
+// pair found by ShellPairList (see shellAdhesion.h).
 #include "shellAdhesion.h"
 
 #include <cmath>
@@ -70,29 +70,28 @@ ContactResult ShellAdhesion::addForces(const std::vector<ContactSurface>& surfac
           << ", expected finite and >= 0";
       throw InputError(msg.str());
     }
-  ContactResult res;
-  proximity_.bin(surfaces, p_.cutoff, "ShellAdhesion");
-  if (proximity_.numTriangles() == 0) return res;
+  return addForces(pairs_.update(surfaces, p_.cutoff, "ShellAdhesion"), vertexArea, F);
+}
 
-  for (int a = 0; a < numBodies; ++a) {
-    const Points& x = *surfaces[a].x;
-    Points& Fa = *F[a];
-    const double scale = 0.5 * p_.energyPerArea * vertexArea[a];  // (eps/2) a_i
-    for (int i = 0; i < x.cols(); ++i) {
-      const double q[3] = {x(0, i), x(1, i), x(2, i)};
-      for (const ShellPair& e : proximity_.nearest(a, q)) {
-        res.minDistance = std::min(res.minDistance, e.s);
-        ++res.pairs;
-        double U, minusDU;
-        law(e.s, U, minusDU);
-        res.energy += scale * U;
-        if (!e.hasDirection) continue;
-        const Vec3 f = (scale * minusDU) * e.g;
-        Fa.col(i) += f;
-        Points& Fb = *F[e.body];
-        for (int j = 0; j < 3; ++j) Fb.col(e.v[j]) -= e.w[j] * f;
-      }
-    }
+ContactResult ShellAdhesion::addForces(const std::vector<VertexPair>& pairs,
+                                       const std::vector<double>& vertexArea,
+                                       const std::vector<Points*>& F) const {
+  ContactResult res;
+  const double halfEps = 0.5 * p_.energyPerArea;
+  for (const VertexPair& p : pairs) {
+    const ShellPair& e = p.e;
+    if (e.d >= p_.cutoff) continue;
+    res.minDistance = std::min(res.minDistance, e.s);
+    ++res.pairs;
+    const double scale = halfEps * vertexArea[p.a];  // (eps/2) a_i
+    double U, minusDU;
+    law(e.s, U, minusDU);
+    res.energy += scale * U;
+    if (!e.hasDirection) continue;
+    const Vec3 f = (scale * minusDU) * e.g;
+    F[p.a]->col(p.i) += f;
+    Points& Fb = *F[e.body];
+    for (int j = 0; j < 3; ++j) Fb.col(e.v[j]) -= e.w[j] * f;
   }
   return res;
 }

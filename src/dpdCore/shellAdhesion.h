@@ -35,7 +35,8 @@
 //     Pairs are those with d = |s| < s_c (a vertex deeper than s_c inside b
 //     is not seen, as in ShellContact); minDistance is the smallest s among
 //     them. Cost O(N), buffers resized and never shrunk, not for two
-//     threads at once (ShellProximity).
+//     threads at once (ShellPairList, shellPairList.h; a caller may share
+//     one list, found out to at least s_c, between several laws).
 //
 // Usage (any consistent units)
 //     ShellAdhesion adhesion({eps, s0, rho, sc});
@@ -43,13 +44,13 @@
 //     ContactResult res = adhesion.addForces(surfaces, area, F);  // F += forces
 //
 // SourceFiles
-//     shellAdhesion.cpp (the search: shellProximity.cpp)
+//     shellAdhesion.cpp (the search: shellPairList.cpp)
 #ifndef DPDCORE_SHELLADHESION_H
 #define DPDCORE_SHELLADHESION_H
 
 #include <vector>
 
-#include "shellProximity.h"
+#include "shellPairList.h"
 
 namespace dpd {
 
@@ -74,6 +75,12 @@ class ShellAdhesion {
                           const std::vector<double>& vertexArea,
                           const std::vector<Points*>& F);
 
+  // The same on pairs found out to at least s_c (those beyond it are
+  // skipped), for the surfaces that F and vertexArea match (not checked).
+  ContactResult addForces(const std::vector<VertexPair>& pairs,
+                          const std::vector<double>& vertexArea,
+                          const std::vector<Points*>& F) const;
+
  private:
   // U(s) and -U'(s) per (eps/2) a_i, for s < s_c.
   void law(double s, double& U, double& minusDU) const;
@@ -81,7 +88,7 @@ class ShellAdhesion {
   AdhesionParameters p_;
   double mc_, dmc_;  // m(s_c), m'(s_c), m(s) = (1 - exp(-(s - s0)/rho))^2 - 1
   double U0_, dU0_;  // U(0), U'(0) per (eps/2) a_i
-  ShellProximity proximity_;
+  ShellPairList pairs_;
 };
 
 }  // namespace dpd

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Shell-shell contact: the law on each (vertex, other body) pair found by
-// ShellProximity (see shellContact.h).
+// ShellPairList (see shellContact.h).
 #include "shellContact.h"
 
 #include <cmath>
@@ -20,38 +20,34 @@ ShellContact::ShellContact(double range, double strength) : range_(range), stren
 ContactResult ShellContact::addForces(const std::vector<ContactSurface>& surfaces,
                                       const std::vector<Points*>& F) {
   ShellProximity::checkInputs(surfaces, F, "ShellContact");
-  ContactResult res;
-  proximity_.bin(surfaces, searchRange(), "ShellContact");
-  if (proximity_.numTriangles() == 0) return res;
+  return addForces(pairs_.update(surfaces, searchRange(), "ShellContact"), F);
+}
 
-  const double r = range_, F0 = strength_;
-  const int numBodies = static_cast<int>(surfaces.size());
-  for (int a = 0; a < numBodies; ++a) {
-    const Points& x = *surfaces[a].x;
-    Points& Fa = *F[a];
-    for (int i = 0; i < x.cols(); ++i) {
-      const double q[3] = {x(0, i), x(1, i), x(2, i)};
-      for (const ShellPair& e : proximity_.nearest(a, q)) {
-        const double s = e.s;
-        res.minDistance = std::min(res.minDistance, s);
-        if (e.d >= r) continue;
-        ++res.pairs;
-        double mag;  // -U'(s)
-        if (s >= 0.0) {
-          const double u = 1.0 - s / r;
-          res.energy += F0 * r / 3.0 * u * u * u;
-          mag = F0 * u * u;
-        } else {
-          res.energy += F0 * r / 3.0 - F0 * s;
-          mag = F0;
-        }
-        if (!e.hasDirection) continue;
-        const Vec3 f = mag * e.g;
-        Fa.col(i) += f;
-        Points& Fb = *F[e.body];
-        for (int j = 0; j < 3; ++j) Fb.col(e.v[j]) -= e.w[j] * f;
-      }
+ContactResult ShellContact::addForces(const std::vector<VertexPair>& pairs,
+                                      const std::vector<Points*>& F) const {
+  ContactResult res;
+  const double r = range_, F0 = strength_, reported = searchRange();
+  for (const VertexPair& p : pairs) {
+    const ShellPair& e = p.e;
+    if (e.d >= reported) continue;
+    const double s = e.s;
+    res.minDistance = std::min(res.minDistance, s);
+    if (e.d >= r) continue;
+    ++res.pairs;
+    double mag;  // -U'(s)
+    if (s >= 0.0) {
+      const double u = 1.0 - s / r;
+      res.energy += F0 * r / 3.0 * u * u * u;
+      mag = F0 * u * u;
+    } else {
+      res.energy += F0 * r / 3.0 - F0 * s;
+      mag = F0;
     }
+    if (!e.hasDirection) continue;
+    const Vec3 f = mag * e.g;
+    F[p.a]->col(p.i) += f;
+    Points& Fb = *F[e.body];
+    for (int j = 0; j < 3; ++j) Fb.col(e.v[j]) -= e.w[j] * f;
   }
   return res;
 }

@@ -30,8 +30,9 @@
 //     Vertices never interact with their own body; a body without
 //     triangles (a lone point) acts as the vertex side only.
 //
-//     Cost O(N): the nearest-point search is ShellProximity's (a cell list
-//     over the triangles, shellProximity.h), run out to searchRange() = 2 r.
+//     Cost O(N): the pairs are ShellPairList's (a cell list over the
+//     triangles, shellPairList.h), found out to searchRange() = 2 r or
+//     given by a caller that shares one list between several laws.
 //     minDistance is the smallest s over the (vertex, other body) pairs
 //     with d < searchRange(), so that a gap a little wider than r, or a
 //     penetration a little deeper than r (which no longer acts), is still
@@ -44,16 +45,18 @@
 //     std::vector<ContactSurface> s{{&x0, &tri0}, {&x1, &tri1}};
 //     std::vector<Points*> F{&f0, &f1};              // f_b += contact forces
 //     ContactResult res = contact.addForces(s, F);
+//     // or, with pairs found out to at least searchRange() and shared:
+//     res = contact.addForces(list.update(s, R, "who"), F);
 //
 // SourceFiles
-//     shellContact.cpp (the search: shellProximity.cpp)
+//     shellContact.cpp (the search: shellPairList.cpp)
 #ifndef DPDCORE_SHELLCONTACT_H
 #define DPDCORE_SHELLCONTACT_H
 
 #include <limits>
 #include <vector>
 
-#include "shellProximity.h"
+#include "shellPairList.h"
 
 namespace dpd {
 
@@ -76,9 +79,14 @@ class ShellContact {
   ContactResult addForces(const std::vector<ContactSurface>& surfaces,
                           const std::vector<Points*>& F);
 
+  // The same on pairs found out to at least searchRange() (those beyond
+  // it are skipped), for the surfaces that F matches (not checked here).
+  ContactResult addForces(const std::vector<VertexPair>& pairs,
+                          const std::vector<Points*>& F) const;
+
  private:
   double range_, strength_;
-  ShellProximity proximity_;
+  ShellPairList pairs_;
 };
 
 }  // namespace dpd

@@ -3,75 +3,15 @@
 // body for one vertex (see shellProximity.h).
 #include "shellProximity.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
+#include "shellClosestPoint.h"
+
 namespace dpd {
 
 namespace {
-
-inline double dot3(const double* u, const double* v) {
-  return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
-}
-
-// Closest point p to q on triangle (a, b, c), Ericson 2005, sec. 5.1.5, by
-// Voronoi regions: its weights w (p = w0 a + w1 b + w2 c) and q - p, formed
-// from q - a so that its round-off scales with the triangle, not with the
-// distance from the origin. Returns true if p is inside the face.
-inline bool closestOnTriangle(const double* q, const double* a, const double* b,
-                              const double* c, double* qp, double* w) {
-  double ab[3], ac[3], ap[3], bp[3], cp[3];
-  for (int d = 0; d < 3; ++d) {
-    ab[d] = b[d] - a[d];
-    ac[d] = c[d] - a[d];
-    ap[d] = q[d] - a[d];
-    bp[d] = q[d] - b[d];
-    cp[d] = q[d] - c[d];
-  }
-  auto set = [&](double w0, double w1, double w2) {
-    w[0] = w0, w[1] = w1, w[2] = w2;
-    for (int d = 0; d < 3; ++d) qp[d] = ap[d] - w1 * ab[d] - w2 * ac[d];
-    return false;
-  };
-  const double d1 = dot3(ab, ap), d2 = dot3(ac, ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return set(1.0, 0.0, 0.0);  // corner a
-  const double d3 = dot3(ab, bp), d4 = dot3(ac, bp);
-  if (d3 >= 0.0 && d4 <= d3) {  // corner b
-    std::copy(bp, bp + 3, qp);
-    w[0] = 0.0, w[1] = 1.0, w[2] = 0.0;
-    return false;
-  }
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {  // edge ab
-    const double v = d1 / (d1 - d3);
-    return set(1.0 - v, v, 0.0);
-  }
-  const double d5 = dot3(ab, cp), d6 = dot3(ac, cp);
-  if (d6 >= 0.0 && d5 <= d6) {  // corner c
-    std::copy(cp, cp + 3, qp);
-    w[0] = 0.0, w[1] = 0.0, w[2] = 1.0;
-    return false;
-  }
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {  // edge ac
-    const double v = d2 / (d2 - d6);
-    return set(1.0 - v, 0.0, v);
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0) {  // edge bc
-    const double v = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    set(0.0, 1.0 - v, v);
-    for (int d = 0; d < 3; ++d) qp[d] = bp[d] - v * (c[d] - b[d]);
-    return false;
-  }
-  const double sum = va + vb + vc;
-  if (!(sum > 0.0)) return set(1.0, 0.0, 0.0);  // degenerate triangle
-  const double v = vb / sum, u = vc / sum;      // the face
-  set(1.0 - v - u, v, u);
-  return true;
-}
 
 // Cell coordinate of x, unclamped but kept within [-2, n + 1] (so that a
 // far or huge coordinate neither overflows nor wraps).
@@ -129,7 +69,6 @@ void ShellProximity::bin(const std::vector<ContactSurface>& surfaces, double sea
               << ", outside 0.." << nv - 1;
           throw InputError(msg.str());
         }
-        bt.v[j] = t[j];
       }
       for (int d = 0; d < 3; ++d) {
         bt.a[d] = x(d, t[0]);
@@ -190,21 +129,17 @@ void ShellProximity::bin(const std::vector<ContactSurface>& surfaces, double sea
   cellStart_[numCells] = total;
 }
 
-const std::vector<ShellPair>& ShellProximity::nearest(int a, const double* q) {
-  pairs_.clear();
-  if (numTriangles_ == 0) return pairs_;
+void ShellProximity::within(int a, const double* q, std::vector<int>& found) const {
+  if (numTriangles_ == 0) return;
   int lo[3], hi[3];
   for (int d = 0; d < 3; ++d) {
     const int c = cellCoord(q[d], lo_[d], invH_[d], n_[d]);
     lo[d] = std::max(c - 1, 0);
     hi[d] = std::min(c + 1, n_[d] - 1);
-    if (lo[d] > hi[d]) return pairs_;
+    if (lo[d] > hi[d]) return;
   }
-  // The nearest triangle of each other body within the search range
-  // (ties: the lower index, whatever the cell order).
   const BinnedTriangle* tris = sorted_.data();
   const int* start = cellStart_.data();
-  candidates_.clear();
   for (int cz = lo[2]; cz <= hi[2]; ++cz)
     for (int cy = lo[1]; cy <= hi[1]; ++cy) {
       const int row = n_[0] * (cy + n_[1] * cz);
@@ -216,51 +151,10 @@ const std::vector<ShellPair>& ShellProximity::nearest(int a, const double* q) {
         for (int d = 0; d < 3; ++d) dc2 += (q[d] - t.centre[d]) * (q[d] - t.centre[d]);
         if (dc2 >= t.reach2) continue;
         double qp[3], w[3];
-        const bool face = closestOnTriangle(q, t.a, t.b, t.c, qp, w);
-        const double d2 = dot3(qp, qp);
-        if (d2 >= range2_) continue;
-        Candidate* e = nullptr;
-        for (Candidate& m : candidates_)
-          if (m.body == t.body) e = &m;
-        if (!e) {
-          candidates_.push_back(Candidate{t.body, t.index, k, face, d2, {}, {}});
-          e = &candidates_.back();
-        } else if (d2 > e->d2 || (d2 == e->d2 && t.index > e->index)) {
-          continue;
-        }
-        e->index = t.index, e->slot = k, e->face = face, e->d2 = d2;
-        std::copy(qp, qp + 3, e->qp);
-        std::copy(w, w + 3, e->w);
+        shellGeometry::closestOnTriangle(q, t.a, t.b, t.c, qp, w);
+        if (shellGeometry::dot3(qp, qp) < range2_) found.push_back(t.index);
       }
     }
-  // Signed distance and direction of each.
-  for (const Candidate& e : candidates_) {
-    const BinnedTriangle& t = tris[e.slot];
-    ShellPair r;
-    r.body = t.body;
-    std::copy(t.v, t.v + 3, r.v);
-    std::copy(e.w, e.w + 3, r.w);
-    r.xp = Vec3(e.qp[0], e.qp[1], e.qp[2]);
-    r.p = Vec3(q[0], q[1], q[2]) - r.xp;
-    const Vec3 A(t.a[0], t.a[1], t.a[2]);
-    const Vec3 nT = (Vec3(t.b[0], t.b[1], t.b[2]) - A).cross(Vec3(t.c[0], t.c[1], t.c[2]) - A);
-    const double nn = nT.norm();
-    r.normal = nn > 0.0 ? Vec3(nT / nn) : Vec3::Zero();
-    r.d = std::sqrt(e.d2);
-    const bool outside = r.xp.dot(nT) >= 0.0;
-    r.s = outside ? r.d : -r.d;
-    // g: +-(x - p)/d; on the face that is n_T on both sides (and at d = 0),
-    // taken as it is, free of the round-off of x - p.
-    if (e.face || r.d == 0.0) {
-      r.hasDirection = nn > 0.0;  // on a degenerate triangle: no direction
-      r.g = r.normal;
-    } else {
-      r.hasDirection = true;
-      r.g = (outside ? 1.0 : -1.0) / r.d * r.xp;
-    }
-    pairs_.push_back(r);
-  }
-  return pairs_;
 }
 
 }  // namespace dpd

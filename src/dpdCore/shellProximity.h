@@ -1,46 +1,45 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The nearest-point search between the closed triangulated shells of
-// different bodies, shared by the forces that act across the gap between
-// two shells (ShellContact: repulsion; ShellAdhesion: adhesion).
+// The search for the triangles of other bodies near a point, between the
+// closed triangulated shells of different bodies: the cell list under
+// ShellPairList (shellPairList.h), which gives the forces across the gap
+// between two shells (ShellContact: repulsion; ShellAdhesion: adhesion)
+// their pairs.
 //
 // Description
-//     For a vertex x of body a and each other body b, p is the nearest
-//     point to x on b's surface: the minimum over b's triangles of the
-//     point-triangle closest point (Ericson 2005, Real-Time Collision
-//     Detection, sec. 5.1.5), p = sum_k w_k y_k on the triangle T with
-//     corners y_k. d = |x - p|, and the signed distance s = +d if
-//     (x - p) . n_T >= 0, else -d (n_T the outward face normal of T; s < 0:
-//     x inside b). g = ds/dx is the unit vector +-(x - p)/d, or n_T where p
-//     lies inside the face or d = 0. A force F = -U'(s) g on x with the
-//     reaction -w_k F on the y_k is then minus the gradient of U(s): its
-//     sum and its torque are zero (F is parallel to x - p).
-//
-//     Only pairs with d < searchRange are reported: a vertex inside b is
-//     seen as long as it is within that range of b's surface. The sign uses
-//     the face normal of T, exact on a smooth shell; where p lies on an
-//     edge or a corner whose faces turn by more than 90 degrees it can
-//     misjudge the side. Ties between triangles go to the lower triangle
-//     index (over all bodies), whatever the cell order. Vertices never see
-//     their own body; a body without triangles is seen by no one.
+//     within(a, q) lists every triangle T of a body other than a whose
+//     closest point p to q (Ericson 2005, Real-Time Collision Detection,
+//     sec. 5.1.5; shellClosestPoint.h) is nearer than the search range.
+//     Triangles are numbered over all bodies in order (body 0's first);
+//     vertices never see their own body; a body without triangles is seen
+//     by no one. ShellPair is one (point, other body) pair: the nearest
+//     point p of that body, its signed distance s = +-|x - p| (+ outside,
+//     by the face normal n_T of T) and g = ds/dx. A force F = -U'(s) g on
+//     x with the reaction -w_k F on T's corners y_k is minus the gradient
+//     of U(s): its sum and its torque are zero (F is parallel to x - p).
+//     The sign is exact on a smooth shell; where p lies on an edge or a
+//     corner whose faces turn by more than 90 degrees it can misjudge the
+//     side.
 //
 //     Cost O(N): the triangles are binned by centroid (counting sort into
 //     flat arrays, as cellList.cpp) on a grid over their bounding box with
 //     cell size h >= searchRange + the largest centroid-to-vertex distance,
-//     grown until there are at most max(8 triangles, 64) cells; a vertex
-//     visits its 27 neighbouring cells. Buffers are members, resized and
-//     never shrunk: no allocation once the sizes are stable. Not for use by
-//     two threads at once.
+//     grown until there are at most max(8 triangles, 64) cells; a point
+//     visits its 27 neighbouring cells. The corners are copied at bin():
+//     within() sees the shells as they were then. Buffers are members,
+//     resized and never shrunk: no allocation once the sizes are stable.
+//     Not for use by two threads at once.
 //
 // Usage
 //     ShellProximity::checkInputs(surfaces, F, "MyForce");
 //     prox.bin(surfaces, range, "MyForce");
-//     for each body a, vertex i:  for (const ShellPair& e : prox.nearest(a, q)) ...
+//     prox.within(a, q, found);     // found += triangles near q
 //
 // SourceFiles
 //     shellProximity.cpp
 #ifndef DPDCORE_SHELLPROXIMITY_H
 #define DPDCORE_SHELLPROXIMITY_H
 
+#include <array>
 #include <limits>
 #include <vector>
 
@@ -91,10 +90,10 @@ class ShellProximity {
 
   int numTriangles() const { return numTriangles_; }
 
-  // The nearest triangle of each body other than a with d < searchRange,
-  // for the point q (a vertex of body a), in the order in which the
-  // bodies were first met. Valid until the next call.
-  const std::vector<ShellPair>& nearest(int a, const double* q);
+  // Appends to found the index (over all bodies) of every triangle of a
+  // body other than a whose closest point to q is nearer than the search
+  // range, in cell order, as the shells were at bin().
+  void within(int a, const double* q, std::vector<int>& found) const;
 
  private:
   // One triangle in cell order: its corners, centroid, reach and owner.
@@ -102,15 +101,7 @@ class ShellProximity {
     double a[3], b[3], c[3];
     double centre[3];
     double reach2;    // (searchRange + centroid-to-vertex distance)^2
-    int body, index;  // index: over all bodies, for a deterministic tie-break
-    int v[3];         // vertex indices in the body
-  };
-  // The nearest triangle of one other body found so far.
-  struct Candidate {
-    int body, index, slot;  // slot: position in sorted_
-    bool face;              // p inside T (not on an edge or a corner)
-    double d2;
-    double qp[3], w[3];     // q - p, the weights of p on T
+    int body, index;  // index: over all bodies, body 0's first
   };
 
   double range2_ = 0.0;
@@ -119,8 +110,6 @@ class ShellProximity {
   Vec3 lo_ = Vec3::Zero(), invH_ = Vec3::Zero();
   std::vector<int> cellOf_, cellStart_;
   std::vector<BinnedTriangle> unsorted_, sorted_;
-  std::vector<Candidate> candidates_;
-  std::vector<ShellPair> pairs_;
 };
 
 }  // namespace dpd

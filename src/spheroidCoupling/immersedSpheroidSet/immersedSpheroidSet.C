@@ -142,6 +142,9 @@ Foam::immersedSpheroidSet::immersedSpheroidSet
     mesh_(mesh),
     bodies_(),
     contact_(),
+    adhesion_(),
+    shellPairs_(),
+    pairRange_(0),
     minGap_(GREAT),
     contactCpu_(0),
     nSteps_(0)
@@ -251,6 +254,16 @@ void Foam::immersedSpheroidSet::readInteractions(const dictionary& top)
         Info<< "Adhesion between the bodies' shells: " << p.energyPerArea
             << " J/m2 at the gap " << p.gap << " m, width " << p.width
             << " m, cut off at " << p.cutoff << " m" << nl << endl;
+    }
+    if (contact_ || adhesion_)
+    {
+        pairRange_ =
+            max
+            (
+                contact_ ? contact_->searchRange() : scalar(0),
+                adhesion_ ? adhesion_->parameters().cutoff : scalar(0)
+            );
+        shellPairs_.reset(new dpd::ShellPairList(0.25*pairRange_));
     }
 }
 

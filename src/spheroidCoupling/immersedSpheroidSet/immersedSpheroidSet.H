@@ -43,7 +43,11 @@ Description
     cell-cell adhesion (\c bodyAdhesion, dpd::ShellAdhesion: a Morse well
     u = (eps/2) a_i [(1 - exp(-(s - s_0)/rho))^2 - 1] per vertex of area a_i
     = A_0/N_v, cut off at s_c) from the positions at the sub-step's start,
-    held over it.
+    held over it. Both laws act on the pairs of one shared search
+    (dpd::ShellPairList, out to the larger of their ranges, with a Verlet
+    skin of a quarter of it: the list is rebuilt when a vertex has moved by
+    half the skin, and its pairs are those of a full search whenever it was
+    built).
 
 Usage
     \verbatim
@@ -88,6 +92,7 @@ SourceFiles
 
 #include "shellContact.h"
 #include "shellAdhesion.h"
+#include "shellPairList.h"
 
 #include <memory>
 
@@ -114,6 +119,10 @@ class immersedSpheroidSet
         //  null: none)
         std::unique_ptr<dpd::ShellContact> contact_;
         std::unique_ptr<dpd::ShellAdhesion> adhesion_;
+
+        //- The pairs both act on, found out to pairRange_ [m]
+        std::unique_ptr<dpd::ShellPairList> shellPairs_;
+        scalar pairRange_;
 
         //- Per body: the fixed area of a vertex, A_0/N_v [m2]
         std::vector<double> vertexArea_;

@@ -45,13 +45,8 @@ void Foam::immersedSpheroidSet::updateContact()
         F_[i].setZero();
     }
 
-    // Exact skip: no two shells' bounding boxes within the search range
-    const scalar r =
-        max
-        (
-            contact_ ? contact_->searchRange() : scalar(0),
-            adhesion_ ? adhesion_->parameters().cutoff : scalar(0)
-        );
+    // Exact skip: no two shells' bounding boxes within the pairs' range
+    const scalar r = pairRange_;
     bool near = false;
     for (label i = 0; i < bodies_.size() && !near; ++i)
     {
@@ -66,17 +61,22 @@ void Foam::immersedSpheroidSet::updateContact()
               && (loJ.array() - r <= hiI.array())).all();
         }
     }
-    if (near && contact_)
+    if (near)
     {
-        const dpd::ContactResult res =
-            contact_->addForces(surfaces_, forcePointers_);
-        minGap_ = min(minGap_, res.minDistance);
-    }
-    if (near && adhesion_)
-    {
-        const dpd::ContactResult res =
-            adhesion_->addForces(surfaces_, vertexArea_, forcePointers_);
-        minGap_ = min(minGap_, res.minDistance);
+        const std::vector<dpd::VertexPair>& pairs =
+            shellPairs_->update(surfaces_, r, "bodyContact/bodyAdhesion");
+        if (contact_)
+        {
+            const dpd::ContactResult res =
+                contact_->addForces(pairs, forcePointers_);
+            minGap_ = min(minGap_, res.minDistance);
+        }
+        if (adhesion_)
+        {
+            const dpd::ContactResult res =
+                adhesion_->addForces(pairs, vertexArea_, forcePointers_);
+            minGap_ = min(minGap_, res.minDistance);
+        }
     }
     forAll(bodies_, i)
     {
@@ -244,7 +244,8 @@ void Foam::immersedSpheroidSet::summary(const scalar cpuPU) const
     {
         Info<< "Contact between the shells: " << contactCpu_/nSteps_
             << " s CPU per fluid step (" << bodies_[0].nSubSteps()
-            << " evaluations)" << nl;
+            << " evaluations; " << shellPairs_->builds()
+            << " searches in all)" << nl;
     }
 }
 
