@@ -225,6 +225,23 @@ bool Foam::spheroidState::continues
             last = t;
         }
     }
+    // A serial run of a reconstructed parallel case: reconstructPar does
+    // not carry the spheroid's files, which stay in processor*/<time>/
+    const fileName inProcessor(runTime.path()/"processor0"/start/dirName);
+    if (!history && !Pstream::parRun() && start != "0" && isDir(inProcessor))
+    {
+        FatalErrorInFunction
+            << "The start time " << start << " s has the fluid's fields but"
+            << " no spheroid state in " << runTime.path()/start << "; the"
+            << " state of that time is in " << inProcessor << ", written by a"
+            << " parallel run (reconstructPar does not carry it)." << nl
+            << "Continue in parallel (decomposed as before), or copy the"
+            << " state of processor0 (it holds every body's) to the case:"
+            << nl << "    cp -r " << inProcessor << ' '
+            << runTime.path()/start << '/' << nl
+            << "(A serial run would otherwise start the spheroid afresh at"
+            << " this time.) Nothing is written." << exit(FatalError);
+    }
     if (!history)
     {
         if (returnReduce(isDir(runTime.path()/start/dirName), orOp<bool>()))

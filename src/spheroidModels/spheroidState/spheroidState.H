@@ -157,7 +157,9 @@ public:
         //  if the start time lacks it, or part of it, while the case has a
         //  spheroid's history (a write cut short, a file deleted): it names
         //  what is missing and the last complete time, and nothing is
-        //  written. Collective: every processor calls it and they agree.
+        //  written. A FatalError too if a serial run starts at a time
+        //  whose state is only in processor0/ (a reconstructed parallel
+        //  case). Collective: every processor calls it and they agree.
         //- bodies: the named bodies of a set, each with its own files (none:
         //  the one spheroid)
         static bool continues
