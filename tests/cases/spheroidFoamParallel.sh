@@ -7,7 +7,9 @@
 # the runs differ only by the linear solvers (tolerances 1e-12 on p, 1e-14
 # on U here): the spheroid positions agree to 1e-9 of the diameter and the
 # fluid velocity to 1e-8 of its maximum. Then the DPD work shared among
-# the ranks against each rank doing all of it: bitwise the same. About 1 min.
+# the ranks against each rank doing all of it: bitwise the same. A serial
+# run of the reconstructed case refuses to start the spheroid afresh where
+# its state is only in processor0/, and continues it once copied. About 1 min.
 # processors: 2   (2 MPI ranks; ctest gives them the 2 cores to themselves)
 . "$(dirname "$0")/caseTestFunctions"
 
@@ -60,6 +62,21 @@ check() {  # check <coupling type>
 
 check frictional
 check noSlip
+
+# Serial after reconstructPar (the noSlip case's 0.002): the spheroid's state
+# stays in processor*/0.002/, so a serial run refuses to start it afresh and
+# names the copy to make; with processor0's state copied it continues
+p="$scratchRoot/spheroidFoamParallel.noSlip.parallel"
+(cd "$p" && foamDictionary -entry endTime -set 0.0025 system/controlDict > /dev/null \
+    && spheroidFoam > log.serial 2>&1) && fail "a serial run of the reconstructed case started (see $p)"
+grep -q "reconstructPar does not carry it" "$p/log.serial" || fail "no message on the state in processor0 (see $p/log.serial)"
+grep -q "cp -r .*processor0/0.002/spheroid" "$p/log.serial" || fail "the message does not say what to copy"
+[ -d "$p/0.0021" ] && fail "the refused run wrote 0.0021"
+(cd "$p" && cp -r processor0/0.002/spheroid 0.002/ && spheroidFoam > log.serial 2>&1) \
+    || fail "the serial run from processor0's state failed (see $p/log.serial)"
+grep -q "Continuing the spheroid from the state at t = 0.002 s (DPD step [1-9]" "$p/log.serial" \
+    || fail "the serial run did not continue the spheroid's state (see $p/log.serial)"
+pass "serial after reconstructPar: refused with the copy to make, then continued from processor0's state"
 
 # A state missing on one processor: every rank refuses (no deadlock)
 c=$(copyTutorial spheroidBox spheroidFoamParallel.incomplete)
