@@ -33,11 +33,6 @@ void ShellProximity::checkInputs(const std::vector<ContactSurface>& surfaces,
       msg << who << ": body " << b << " needs positions and a force array of the same size";
       throw InputError(msg.str());
     }
-    if (!surfaces[b].x->allFinite()) {
-      std::ostringstream msg;
-      msg << who << ": a vertex position of body " << b << " is not finite (NaN or inf)";
-      throw InstabilityError(msg.str());
-    }
   }
 }
 

@@ -78,8 +78,8 @@ struct ShellPair {
 class ShellProximity {
  public:
   // Throws InputError unless each surface has positions and F one array of
-  // the same size per surface, InstabilityError if a position is not
-  // finite. who names the caller in the messages.
+  // the same size per surface (finite positions: ShellPairList::update
+  // checks them). who names the caller in the messages.
   static void checkInputs(const std::vector<ContactSurface>& surfaces,
                           const std::vector<Points*>& F, const char* who);
 
